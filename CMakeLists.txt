@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(esmservo VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ESM_WERROR "Treat compiler warnings as errors" OFF)
+
+# Warnings apply to our own targets only: third-party headers come in as SYSTEM includes.
+add_library(esm_warnings INTERFACE)
+target_compile_options(esm_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${ESM_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(math)
+add_subdirectory(controller)
+add_subdirectory(sim)
+add_subdirectory(vision)
+add_subdirectory(lcmtypes)
+add_subdirectory(tools)
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# esm_control: the control laws (see issue 2).

@@ -1,0 +1,7 @@
+# Pure geometry: SE(3), the pinhole camera, point features and their derivatives. Eigen only, no I/O.
+add_library(esm_math
+  src/se3.cpp
+  src/camera.cpp
+  src/point_features.cpp)
+target_include_directories(esm_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(esm_math PUBLIC Eigen3::Eigen PRIVATE esm_warnings)
