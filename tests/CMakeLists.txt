@@ -1,4 +1,4 @@
-# esm_add_test(NAME SOURCES... LIBS...): one GoogleTest binary, its tests registered with ctest.
+# esm_add_test(NAME SOURCES... LIBS... LABELS...): one GoogleTest binary, its tests registered with ctest.
 function(esm_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -6,4 +6,9 @@ function(esm_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-add_subdirectory(math)
+# One folder per area; each owns its CMakeLists.txt.
+foreach(dir math control experiments vision system)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# The target scene (see issue 3).
