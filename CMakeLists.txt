@@ -15,6 +15,8 @@ option(ESM_WERROR "Treat compiler warnings as errors" OFF)
 add_library(esm_warnings INTERFACE)
 target_compile_options(esm_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${ESM_WERROR}>:-Werror>)
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
