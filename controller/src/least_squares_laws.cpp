@@ -1,0 +1,291 @@
+#include "esm/least_squares_laws.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <array>
+
+#include "esm/pseudo_inverse.hpp"
+
+namespace esm {
+namespace {
+
+template <int Dim>
+using Vec = Eigen::Matrix<double, Dim, 1>;
+template <int Dim>
+using Mat = Eigen::Matrix<double, Dim, Dim>;
+
+// The Gram blocks every second-order law needs, formed once: J1^T J1, J2^T J2, J1^T J2, J1^T e, J2^T e.
+template <int Dim>
+struct GramBlocks {
+  Mat<Dim> g11, g22, g12;
+  Vec<Dim> b1, b2;
+  explicit GramBlocks(const LawInputs<Dim>& in) {
+    g11.noalias() = in.J_desired.transpose() * in.J_desired;
+    g22.noalias() = in.J_current.transpose() * in.J_current;
+    g12.noalias() = in.J_desired.transpose() * in.J_current;
+    b1.noalias() = in.J_desired.transpose() * in.error;
+    b2.noalias() = in.J_current.transpose() * in.error;
+  }
+};
+
+template <int Dim>
+LawStatus pseudo_inverse_step(const Mat<Dim>& gram, const Vec<Dim>& b, double threshold, Vec<Dim>& d) {
+  GramPseudoInverse<Dim> pinv;
+  pinv.compute(gram, threshold);
+  d = pinv.solve(b);
+  return pinv.full_rank() ? LawStatus::ok : LawStatus::rank_deficient;
+}
+
+// d = H^-1 b for a general (possibly indefinite) H, as Newton's law needs.
+template <int Dim>
+LawStatus solve_general(const Mat<Dim>& H, const Vec<Dim>& b, Vec<Dim>& d) {
+  const Eigen::FullPivLU<Mat<Dim>> lu(H);
+  if (!lu.isInvertible()) {
+    d.setZero();
+    return LawStatus::singular;
+  }
+  d = lu.solve(b);
+  return LawStatus::ok;
+}
+
+// d = H^-1 b for a symmetric positive-definite H (Levenberg-Marquardt, quasi-Newton).
+template <int Dim>
+LawStatus solve_positive_definite(const Mat<Dim>& H, const Vec<Dim>& b, Vec<Dim>& d) {
+  const Eigen::LLT<Mat<Dim>> llt(H);
+  if (llt.info() != Eigen::Success) {
+    d.setZero();
+    return LawStatus::singular;
+  }
+  d = llt.solve(b);
+  return LawStatus::ok;
+}
+
+// The Chaumette Conundrum (Sec. VI-B): at a rotation of pi about the optical axis, J1 + J2 (PMJ) and
+// J1+ + J2+ (MJP) lose the rotation about that axis: the mean features do not move with it. Turning
+// by +pi or -pi are both exact solutions, and the paper leaves the choice open. We choose, every
+// time the law's matrix is blind to a rotation:
+//  - the axis a is the most rotational direction of the blind subspace (its rotation part, unit);
+//  - its sign makes the largest component of a positive (about the optical axis: w_z > 0);
+//  - the rotation added to the twist is lambda * beta * a with beta = |Delta s| / |J1 a| (rad):
+//    the turn whose first-order image motion is as large as the error.
+// Once the camera has turned away from pi the matrix regains full rank and the law takes over.
+// `blind` holds unit twist directions in its first `count` columns.
+template <int Dim>
+LawStatus resolve_conundrum(const Mat<Dim>& blind, int count, const GramBlocks<Dim>& gram, double error_norm,
+                            Vec<Dim>& d) {
+  if constexpr (Dim != 6) {
+    return LawStatus::rank_deficient;
+  } else {
+    const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6> rotation = blind.bottomRows(3).leftCols(count);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(rotation * rotation.transpose());
+    // Below half its norm in rotation, the blind direction is mostly a translation: nothing to turn.
+    if (eig.eigenvalues()(2) < 0.5) return LawStatus::rank_deficient;
+    Eigen::Vector3d axis = eig.eigenvectors().col(2).normalized();
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    if (axis(largest) < 0.0) axis = -axis;
+    Vec<6> turn = Vec<6>::Zero();
+    turn.template tail<3>() = axis;
+    const double visible = std::sqrt(turn.dot(gram.g11 * turn));
+    if (!(visible > 0.0)) return LawStatus::rank_deficient;
+    d -= (error_norm / visible) * turn;
+    return LawStatus::conundrum;
+  }
+}
+
+template <int Dim>
+LawStatus jt_desired(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  d.noalias() = in.J_desired.transpose() * in.error;  // eq. 4
+  return LawStatus::ok;
+}
+
+template <int Dim>
+LawStatus jt_current(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  d.noalias() = in.J_current.transpose() * in.error;  // eq. 3
+  return LawStatus::ok;
+}
+
+template <int Dim>
+LawStatus jp(const Eigen::Ref<const JacobianOf<Dim>>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
+             double threshold, Vec<Dim>& d) {
+  Mat<Dim> gram;
+  gram.noalias() = J.transpose() * J;
+  Vec<Dim> b;
+  b.noalias() = J.transpose() * e;
+  return pseudo_inverse_step<Dim>(gram, b, threshold, d);
+}
+
+template <int Dim>
+LawStatus jp_desired(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  return jp<Dim>(in.J_desired, in.error, o.pinv_threshold, d);  // eq. 12
+}
+
+template <int Dim>
+LawStatus jp_current(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  return jp<Dim>(in.J_current, in.error, o.pinv_threshold, d);  // eq. 11
+}
+
+// Eq. 8, the Newton step of f2 = 1/2 |s(x) - s(x2)|^2 about x1. Its Hessian there is
+// J1^T J1 + sum_k H_k(x1) (s_k(x1) - s_k(x2)) = J1^T J1 - S1: the paper prints +S1 in eq. 6, but
+// s(x1) - s(x2) = -Delta s. The test NewtonStepsAreTheNewtonStepsOfTheCost pins the sign.
+template <int Dim>
+LawStatus newton_desired(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  Mat<Dim> H;
+  H.noalias() = in.J_desired.transpose() * in.J_desired;
+  H -= in.hessian_term_desired;
+  Vec<Dim> b;
+  b.noalias() = in.J_desired.transpose() * in.error;
+  return solve_general<Dim>(H, b, d);
+}
+
+template <int Dim>
+LawStatus newton_current(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  Mat<Dim> H;
+  H.noalias() = in.J_current.transpose() * in.J_current;
+  H += in.hessian_term_current;  // eqs. 5 and 7
+  Vec<Dim> b;
+  b.noalias() = in.J_current.transpose() * in.error;
+  return solve_general<Dim>(H, b, d);
+}
+
+template <int Dim>
+LawStatus levenberg_marquardt(const Eigen::Ref<const JacobianOf<Dim>>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
+                              const LawOptions& o, Vec<Dim>& d) {
+  Mat<Dim> H;
+  H.noalias() = J.transpose() * J;
+  const Vec<Dim> D = o.damping_matrix == DampingMatrix::levenberg ? Vec<Dim>::Ones() : Vec<Dim>(H.diagonal());
+  H.diagonal() += o.damping * D;
+  Vec<Dim> b;
+  b.noalias() = J.transpose() * e;
+  return solve_positive_definite<Dim>(H, b, d);
+}
+
+template <int Dim>
+LawStatus lm_desired(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  return levenberg_marquardt<Dim>(in.J_desired, in.error, o, d);  // eq. 13
+}
+
+template <int Dim>
+LawStatus lm_current(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  return levenberg_marquardt<Dim>(in.J_current, in.error, o, d);  // eq. 14
+}
+
+enum class SecantUpdate { bfgs, dfp };
+
+// Quasi-Newton on f1 (Sec. III-C.3): the gradient is J2^T Delta s, and A_k, the Hessian estimate,
+// is updated from the secant pair s = x_{k+1} - x_k (the step the caller applied),
+// y = g_{k+1} - g_k. A pair without curvature (y^T s <= 0) would break positive definiteness and
+// is skipped, as is standard (Dennis & Schnabel, ref. [6]).
+template <int Dim>
+LawStatus quasi_newton(SecantUpdate update, const LawInputs<Dim>& in, const LawOptions& o,
+                       QuasiNewtonMemory<Dim>& m, Vec<Dim>& d) {
+  Vec<Dim> g;
+  g.noalias() = in.J_current.transpose() * in.error;
+  if (!m.started) {
+    if (o.quasi_newton_start == QuasiNewtonStart::identity) {
+      m.hessian.setIdentity();
+    } else {
+      m.hessian.noalias() = in.J_current.transpose() * in.J_current;
+    }
+    m.started = true;
+  } else if (m.has_step) {
+    const Vec<Dim> y = g - m.last_gradient;
+    const Vec<Dim>& s = m.last_step;
+    const double ys = y.dot(s);
+    if (ys > 1e-12 * y.norm() * s.norm()) {
+      Mat<Dim>& A = m.hessian;
+      if (update == SecantUpdate::bfgs) {
+        const Vec<Dim> As = A * s;
+        A += (y * y.transpose()) / ys - (As * As.transpose()) / s.dot(As);
+      } else {
+        const double rho = 1.0 / ys;
+        const Mat<Dim> left = Mat<Dim>::Identity() - rho * y * s.transpose();
+        A = left * A * left.transpose() + rho * y * y.transpose();
+      }
+    } else {
+      ++m.skipped_updates;
+    }
+  }
+  m.last_gradient = g;
+  m.has_step = false;
+  return solve_positive_definite<Dim>(m.hessian, g, d);
+}
+
+template <int Dim>
+LawStatus bfgs(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>& m, Vec<Dim>& d) {
+  return quasi_newton<Dim>(SecantUpdate::bfgs, in, o, m, d);
+}
+
+template <int Dim>
+LawStatus dfp(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>& m, Vec<Dim>& d) {
+  return quasi_newton<Dim>(SecantUpdate::dfp, in, o, m, d);
+}
+
+// Eq. 21: d = 1/2 (J1+ + J2+) Delta s. Its matrix W = 1/2 (J1+ + J2+) is blind to a twist u when
+// W^T u = 0; W W^T = 1/4 (G1+ + G1+ C G2+ + (G1+ C G2+)^T + G2+), with Gi = Ji^T Ji and C = J1^T J2,
+// reveals that without forming W.
+template <int Dim>
+LawStatus mjp(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  const GramBlocks<Dim> gram(in);
+  GramPseudoInverse<Dim> p1, p2;
+  p1.compute(gram.g11, o.pinv_threshold);
+  p2.compute(gram.g22, o.pinv_threshold);
+  d = 0.5 * (p1.solve(gram.b1) + p2.solve(gram.b2));
+
+  const Mat<Dim> G1 = p1.inverse(), G2 = p2.inverse();
+  const Mat<Dim> cross = G1 * gram.g12 * G2;
+  GramPseudoInverse<Dim> w;
+  w.compute(0.25 * (G1 + G2 + cross + cross.transpose()), o.pinv_threshold);
+  if (w.full_rank()) return p1.full_rank() && p2.full_rank() ? LawStatus::ok : LawStatus::rank_deficient;
+  return resolve_conundrum<Dim>(w.eigenvectors(), Dim - w.rank(), gram, in.error.norm(), d);
+}
+
+// Eq. 26: d = 2 (J1 + J2)+ Delta s = Jm+ Delta s with the mean Jm = 1/2 (J1 + J2), whose Gram
+// matrix is 1/4 (G1 + C + C^T + G2).
+template <int Dim>
+LawStatus pmj(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
+  const GramBlocks<Dim> gram(in);
+  GramPseudoInverse<Dim> pinv;
+  pinv.compute(0.25 * (gram.g11 + gram.g22 + gram.g12 + gram.g12.transpose()), o.pinv_threshold);
+  d = pinv.solve(0.5 * (gram.b1 + gram.b2));
+  if (pinv.full_rank()) return LawStatus::ok;
+  return resolve_conundrum<Dim>(pinv.eigenvectors(), Dim - pinv.rank(), gram, in.error.norm(), d);
+}
+
+template <int Dim>
+const std::array<Law<Dim>, 12> kLaws{{
+    {{"jt-desired", "Jacobian transpose (steepest descent), J at the desired pose", "eq. 4", false}, &jt_desired<Dim>},
+    {{"jt-current", "Jacobian transpose (steepest descent), J at the current pose", "eq. 3", false}, &jt_current<Dim>},
+    {{"jp-desired", "Gauss-Newton (pseudo-inverse), J at the desired pose", "eq. 12", false}, &jp_desired<Dim>},
+    {{"jp-current", "Gauss-Newton (pseudo-inverse), J at the current pose", "eq. 11", false}, &jp_current<Dim>},
+    {{"newton-desired", "Newton, analytic Hessians at the desired pose", "eqs. 6, 8", true}, &newton_desired<Dim>},
+    {{"newton-current", "Newton, analytic Hessians at the current pose", "eqs. 5, 7", true}, &newton_current<Dim>},
+    {{"lm-desired", "Levenberg-Marquardt (damped least squares), desired pose", "eq. 13", false}, &lm_desired<Dim>},
+    {{"lm-current", "Levenberg-Marquardt (damped least squares), current pose", "eq. 14", false}, &lm_current<Dim>},
+    {{"bfgs", "quasi-Newton, BFGS secant update of the Hessian", "Sec. III-C.3", false}, &bfgs<Dim>},
+    {{"dfp", "quasi-Newton, DFP secant update of the Hessian", "Sec. III-C.3", false}, &dfp<Dim>},
+    {{"mjp", "mean of the Jacobian pseudo-inverses", "eq. 21", false}, &mjp<Dim>},
+    {{"pmj", "pseudo-inverse of the mean of the Jacobians", "eq. 26", false}, &pmj<Dim>},
+}};
+
+}  // namespace
+
+template <int Dim>
+std::span<const Law<Dim>> laws() {
+  return kLaws<Dim>;
+}
+
+template <int Dim>
+const Law<Dim>* find_law(std::string_view name) {
+  for (const Law<Dim>& law : kLaws<Dim>) {
+    if (law.info.name == name) return &law;
+  }
+  return nullptr;
+}
+
+template std::span<const Law<2>> laws<2>();
+template std::span<const Law<6>> laws<6>();
+template const Law<2>* find_law<2>(std::string_view);
+template const Law<6>* find_law<6>(std::string_view);
+
+}  // namespace esm

@@ -1,0 +1,114 @@
+#include "esm/visual_servo.hpp"
+
+#include <cmath>
+
+namespace esm {
+namespace {
+
+ServoStatus check_features(const PointFeatures& f) {
+  if (!f.xy.allFinite() || !f.depth.allFinite()) return ServoStatus::non_finite_input;
+  if ((f.depth.array() <= 0.0).any()) return ServoStatus::non_positive_depth;
+  return ServoStatus::ok;
+}
+
+ServoStatus check_inputs(const PointFeatures& current, const PointFeatures& desired, const ServoState& state) {
+  if (current.size() != desired.size() || current.size() != state.points() ||
+      current.depth.size() != current.size() || desired.depth.size() != desired.size()) {
+    return ServoStatus::size_mismatch;
+  }
+  if (current.size() < kMinimumPoints) return ServoStatus::too_few_points;
+  const ServoStatus c = check_features(current);
+  return c != ServoStatus::ok ? c : check_features(desired);
+}
+
+ServoStatus from_law(LawStatus status) {
+  switch (status) {
+    case LawStatus::ok: return ServoStatus::ok;
+    case LawStatus::rank_deficient: return ServoStatus::rank_deficient;
+    case LawStatus::conundrum: return ServoStatus::conundrum;
+    case LawStatus::singular: return ServoStatus::singular;
+  }
+  return ServoStatus::singular;
+}
+
+}  // namespace
+
+std::optional<std::string> validate(const ServoConfig& config) {
+  if (config.law == nullptr) return "no control law selected";
+  if (!(config.period > 0.0) || !std::isfinite(config.period)) return "the period must be positive";
+  const Gain& g = config.gain;
+  if (!g.adaptive && !(g.constant > 0.0 && std::isfinite(g.constant))) return "the gain must be positive";
+  if (g.adaptive && !(g.at_zero > 0.0 && g.at_infinity > 0.0 && g.slope_at_zero >= 0.0 &&
+                      std::isfinite(g.at_zero + g.at_infinity + g.slope_at_zero))) {
+    return "the adaptive gain needs positive l0 and linf and a non-negative slope";
+  }
+  if (config.saturation && !(config.saturation->max_linear > 0.0 && config.saturation->max_angular > 0.0)) {
+    return "velocity limits must be positive";
+  }
+  const LawOptions& o = config.options;
+  if (!(o.pinv_threshold > 0.0 && o.pinv_threshold < 1.0)) return "the pseudo-inverse threshold must be in (0, 1)";
+  if (!(o.damping >= 0.0 && std::isfinite(o.damping))) return "the damping must be non-negative";
+  return std::nullopt;
+}
+
+bool commands_motion(ServoStatus status) {
+  return status == ServoStatus::ok || status == ServoStatus::rank_deficient || status == ServoStatus::conundrum;
+}
+
+std::string_view describe(ServoStatus status) {
+  switch (status) {
+    case ServoStatus::ok: return "ok";
+    case ServoStatus::rank_deficient: return "rank-deficient Jacobian: minimum-norm step";
+    case ServoStatus::conundrum: return "Chaumette Conundrum: turning positively about the blind axis";
+    case ServoStatus::too_few_points: return "too few points (at least 3 are needed)";
+    case ServoStatus::size_mismatch: return "current and desired features have different sizes";
+    case ServoStatus::non_finite_input: return "NaN or infinite feature or depth";
+    case ServoStatus::non_positive_depth: return "a depth is zero or negative";
+    case ServoStatus::singular: return "singular matrix: no step";
+    case ServoStatus::non_finite_output: return "the law produced a non-finite twist";
+  }
+  return "unknown";
+}
+
+ServoOutput servo_step(const ServoConfig& config, const PointFeatures& current, const PointFeatures& desired,
+                       ServoState& state) {
+  ServoOutput out;
+  out.status = check_inputs(current, desired, state);
+  if (out.status != ServoStatus::ok) {
+    out.error_norm = std::nan("");
+    return out;
+  }
+
+  for (Eigen::Index i = 0; i < current.size(); ++i) {
+    state.error.segment<2>(2 * i) = current.xy.col(i) - desired.xy.col(i);
+  }
+  out.error_norm = state.error.norm();
+  interaction_matrix(desired, state.J_desired);
+  interaction_matrix(current, state.J_current);
+
+  LawInputs<6> inputs{state.J_desired, state.J_current, state.error};
+  if (config.law->info.needs_hessians) {
+    inputs.hessian_term_desired = weighted_hessian_sum(desired, state.error);
+    inputs.hessian_term_current = weighted_hessian_sum(current, state.error);
+  }
+  Vector6d direction;
+  out.status = from_law(config.law->direction(inputs, config.options, state.memory, direction));
+  if (!commands_motion(out.status)) return out;
+
+  out.gain = gain_value(config.gain, direction);
+  Twist twist = -out.gain * direction;
+  if (config.saturation) {
+    out.saturation = saturation_factor(*config.saturation, twist);
+    twist *= out.saturation;
+  }
+  if (!twist.allFinite()) {
+    out.status = ServoStatus::non_finite_output;
+    return out;
+  }
+  out.twist = twist;
+  state.memory.last_step = twist * config.period;
+  state.memory.has_step = true;
+  return out;
+}
+
+}  // namespace esm
