@@ -1,1 +1,7 @@
-# esm_control: the control laws (see issue 2).
+# esm_control: the control laws and the visual-servo step. Eigen and esm_math only, no I/O.
+add_library(esm_control
+  src/least_squares_laws.cpp
+  src/gain.cpp
+  src/visual_servo.cpp)
+target_include_directories(esm_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(esm_control PUBLIC esm_math PRIVATE esm_warnings)
