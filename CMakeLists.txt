@@ -20,6 +20,8 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+# Found once here: Debian's apriltag export set refuses a second find_package in a sibling folder.
+find_package(apriltag REQUIRED)
 
 enable_testing()
 find_package(GTest REQUIRED)
