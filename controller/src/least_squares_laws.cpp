@@ -14,15 +14,22 @@ using Vec = Eigen::Matrix<double, Dim, 1>;
 template <int Dim>
 using Mat = Eigen::Matrix<double, Dim, Dim>;
 
+// A^T B for tall A, B with Dim columns. Coefficient-wise: the result is tiny, and Eigen's blocked
+// GEMM costs more in set-up than the whole product at the point counts of visual servoing.
+template <int Dim, typename A, typename B>
+Mat<Dim> gram(const A& a, const B& b) {
+  return a.transpose().lazyProduct(b);
+}
+
 // The Gram blocks every second-order law needs, formed once: J1^T J1, J2^T J2, J1^T J2, J1^T e, J2^T e.
 template <int Dim>
 struct GramBlocks {
   Mat<Dim> g11, g22, g12;
   Vec<Dim> b1, b2;
-  explicit GramBlocks(const LawInputs<Dim>& in) {
-    g11.noalias() = in.J_desired.transpose() * in.J_desired;
-    g22.noalias() = in.J_current.transpose() * in.J_current;
-    g12.noalias() = in.J_desired.transpose() * in.J_current;
+  explicit GramBlocks(const LawInputs<Dim>& in)
+      : g11(gram<Dim>(in.J_desired, in.J_desired)),
+        g22(gram<Dim>(in.J_current, in.J_current)),
+        g12(gram<Dim>(in.J_desired, in.J_current)) {
     b1.noalias() = in.J_desired.transpose() * in.error;
     b2.noalias() = in.J_current.transpose() * in.error;
   }
@@ -108,11 +115,9 @@ LawStatus jt_current(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMem
 template <int Dim>
 LawStatus jp(const Eigen::Ref<const JacobianOf<Dim>>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
              double threshold, Vec<Dim>& d) {
-  Mat<Dim> gram;
-  gram.noalias() = J.transpose() * J;
   Vec<Dim> b;
   b.noalias() = J.transpose() * e;
-  return pseudo_inverse_step<Dim>(gram, b, threshold, d);
+  return pseudo_inverse_step<Dim>(gram<Dim>(J, J), b, threshold, d);
 }
 
 template <int Dim>
@@ -130,9 +135,7 @@ LawStatus jp_current(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonM
 // s(x1) - s(x2) = -Delta s. The test NewtonStepsAreTheNewtonStepsOfTheCost pins the sign.
 template <int Dim>
 LawStatus newton_desired(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
-  Mat<Dim> H;
-  H.noalias() = in.J_desired.transpose() * in.J_desired;
-  H -= in.hessian_term_desired;
+  const Mat<Dim> H = gram<Dim>(in.J_desired, in.J_desired) - in.hessian_term_desired;
   Vec<Dim> b;
   b.noalias() = in.J_desired.transpose() * in.error;
   return solve_general<Dim>(H, b, d);
@@ -140,9 +143,7 @@ LawStatus newton_desired(const LawInputs<Dim>& in, const LawOptions&, QuasiNewto
 
 template <int Dim>
 LawStatus newton_current(const LawInputs<Dim>& in, const LawOptions&, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
-  Mat<Dim> H;
-  H.noalias() = in.J_current.transpose() * in.J_current;
-  H += in.hessian_term_current;  // eqs. 5 and 7
+  const Mat<Dim> H = gram<Dim>(in.J_current, in.J_current) + in.hessian_term_current;  // eqs. 5 and 7
   Vec<Dim> b;
   b.noalias() = in.J_current.transpose() * in.error;
   return solve_general<Dim>(H, b, d);
@@ -151,8 +152,7 @@ LawStatus newton_current(const LawInputs<Dim>& in, const LawOptions&, QuasiNewto
 template <int Dim>
 LawStatus levenberg_marquardt(const Eigen::Ref<const JacobianOf<Dim>>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
                               const LawOptions& o, Vec<Dim>& d) {
-  Mat<Dim> H;
-  H.noalias() = J.transpose() * J;
+  Mat<Dim> H = gram<Dim>(J, J);
   const Vec<Dim> D = o.damping_matrix == DampingMatrix::levenberg ? Vec<Dim>::Ones() : Vec<Dim>(H.diagonal());
   H.diagonal() += o.damping * D;
   Vec<Dim> b;
@@ -185,7 +185,7 @@ LawStatus quasi_newton(SecantUpdate update, const LawInputs<Dim>& in, const LawO
     if (o.quasi_newton_start == QuasiNewtonStart::identity) {
       m.hessian.setIdentity();
     } else {
-      m.hessian.noalias() = in.J_current.transpose() * in.J_current;
+      m.hessian = gram<Dim>(in.J_current, in.J_current);
     }
     m.started = true;
   } else if (m.has_step) {
@@ -237,7 +237,7 @@ LawStatus mjp(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<D
   GramPseudoInverse<Dim> w;
   w.compute(0.25 * (G1 + G2 + cross + cross.transpose()), o.pinv_threshold);
   if (w.full_rank()) return p1.full_rank() && p2.full_rank() ? LawStatus::ok : LawStatus::rank_deficient;
-  return resolve_conundrum<Dim>(w.eigenvectors(), Dim - w.rank(), gram, in.error.norm(), d);
+  return resolve_conundrum<Dim>(w.null_space(), Dim - w.rank(), gram, in.error.norm(), d);
 }
 
 // Eq. 26: d = 2 (J1 + J2)+ Delta s = Jm+ Delta s with the mean Jm = 1/2 (J1 + J2), whose Gram
@@ -249,7 +249,7 @@ LawStatus pmj(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<D
   pinv.compute(0.25 * (gram.g11 + gram.g22 + gram.g12 + gram.g12.transpose()), o.pinv_threshold);
   d = pinv.solve(0.5 * (gram.b1 + gram.b2));
   if (pinv.full_rank()) return LawStatus::ok;
-  return resolve_conundrum<Dim>(pinv.eigenvectors(), Dim - pinv.rank(), gram, in.error.norm(), d);
+  return resolve_conundrum<Dim>(pinv.null_space(), Dim - pinv.rank(), gram, in.error.norm(), d);
 }
 
 template <int Dim>
