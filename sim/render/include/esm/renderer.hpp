@@ -1,0 +1,55 @@
+#pragma once
+// Renders a scene's AprilTags, as the scene's camera sees them from a pose, into an 8-bit grey image.
+//
+// The projection is the pinhole model of camera.hpp, exactly: a world point projects where
+// project_to_pixel puts it, with pixel centres at integer coordinates. Each pixel is the mean of
+// supersampling x supersampling samples spread evenly over its square, so an edge's pixel holds the
+// fraction of the pixel it covers, as a real sensor's would. The renderer draws every tag it is given,
+// even an id listed twice, so tests can make the images a real camera could produce.
+// Bitmaps come from AprilTag's own family codes (apriltag_to_image), not from image files.
+
+#include <cstdint>
+#include <memory>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "esm/scene.hpp"
+
+namespace esm {
+
+struct RenderOptions {
+  int supersampling = 4;      // samples per pixel along each axis
+  double black = 20.0;        // grey level of the tag's black cells
+  double white = 235.0;       // grey level of its white cells
+  double background = 160.0;  // grey level of the world around the tags
+  // Degradations for robustness experiments, applied in this order after the ideal render:
+  bool distort = false;       // apply the scene camera's lens distortion (OpenCV's model)
+  double blur_sigma = 0.0;    // Gaussian blur, pixels
+  double noise_sigma = 0.0;   // additive Gaussian noise, grey levels
+  std::uint64_t noise_seed = 1;
+  double near_m = 0.01;       // clipping planes
+  double far_m = 100.0;
+};
+
+// Throws std::invalid_argument naming the first bad option.
+void validate(const RenderOptions& options);
+
+class Renderer {
+ public:
+  explicit Renderer(const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // CV_8UC1, scene.camera's size. Throws std::runtime_error on a GL failure or an unknown family.
+  cv::Mat render(const Scene& scene, const Eigen::Isometry3d& T_world_camera);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace esm

@@ -1,0 +1,219 @@
+#include "esm/renderer.hpp"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <map>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "tag_bitmap.hpp"
+
+namespace esm {
+
+void validate(const RenderOptions& o) {
+  auto level = [](double g) { return g >= 0.0 && g <= 255.0; };
+  if (o.supersampling < 1 || o.supersampling > 8) throw std::invalid_argument("render: supersampling must be 1-8");
+  if (!level(o.black) || !level(o.white) || !level(o.background)) {
+    throw std::invalid_argument("render: grey levels must be in [0, 255]");
+  }
+  if (!(o.white > o.black)) throw std::invalid_argument("render: white must be brighter than black");
+  if (!(o.blur_sigma >= 0.0)) throw std::invalid_argument("render: blur_sigma must be >= 0");
+  if (!(o.noise_sigma >= 0.0)) throw std::invalid_argument("render: noise_sigma must be >= 0");
+  if (!(o.near_m > 0.0) || !(o.far_m > o.near_m)) throw std::invalid_argument("render: need 0 < near_m < far_m");
+}
+
+namespace {
+
+// Maps camera-frame points to GL clip coordinates so that, in an image of width x height read top row
+// first (OSMESA_Y_UP = 0), a point lands on the pixel camera.hpp gives it. GL puts pixel i's centre at
+// window coordinate i + 0.5 and camera.hpp at u = i, hence the half pixel; rows are flipped because
+// window y grows upwards.
+Eigen::Matrix4d gl_projection(double fx, double fy, double cx, double cy, int width, int height, double n,
+                              double f) {
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = 2.0 * fx / width;
+  P(0, 2) = 2.0 * (cx + 0.5) / width - 1.0;
+  P(1, 1) = -2.0 * fy / height;
+  P(1, 2) = 1.0 - 2.0 * (cy + 0.5) / height;
+  P(2, 2) = (f + n) / (f - n);
+  P(2, 3) = -2.0 * f * n / (f - n);
+  P(3, 2) = 1.0;
+  return P;
+}
+
+struct Texture {
+  GLuint name = 0;
+  double half_extent_per_side = 0.0;  // half the bitmap's width, per metre of black square
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options;
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer;
+  int buffer_width = 0;
+  int buffer_height = 0;
+  std::map<std::pair<std::string, int>, Texture> textures;
+  // The distortion remap, for the camera it was made for.
+  CameraCalibration distortion_camera;
+  cv::Mat distortion_map_x, distortion_map_y;
+  cv::RNG rng;
+
+  explicit Impl(const RenderOptions& o) : options(o), rng(o.noise_seed) {
+    validate(options);
+    context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!context) throw std::runtime_error("render: OSMesaCreateContextExt failed");
+  }
+
+  ~Impl() {
+    if (context) OSMesaDestroyContext(context);
+  }
+
+  void make_current(int width, int height) {
+    if (width != buffer_width || height != buffer_height) {
+      buffer.assign(static_cast<std::size_t>(width) * height * 4, 0);
+      buffer_width = width;
+      buffer_height = height;
+    }
+    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+      throw std::runtime_error("render: OSMesaMakeCurrent failed for " + std::to_string(width) + "x" +
+                               std::to_string(height));
+    }
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+  }
+
+  const Texture& texture(const Tag& tag) {
+    const auto key = std::make_pair(tag.family, tag.id);
+    if (auto it = textures.find(key); it != textures.end()) return it->second;
+    const TagBitmap bitmap = tag_bitmap(tag.family, tag.id);
+    cv::Mat levels;
+    bitmap.pixels.convertTo(levels, CV_8U, (options.white - options.black) / 255.0, options.black);
+    Texture t;
+    t.half_extent_per_side = 0.5 * bitmap.total_width / bitmap.width_at_border;
+    glGenTextures(1, &t.name);
+    glBindTexture(GL_TEXTURE_2D, t.name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(levels.step1()));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, levels.cols, levels.rows, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
+                 levels.data);
+    // Nearest texels keep the cell edges sharp; the supersampling does the anti-aliasing.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return textures.emplace(key, t).first->second;
+  }
+
+  void draw(const Scene& scene, const Eigen::Isometry3d& T_world_camera, int k) {
+    const PinholeCamera& c = scene.camera.pinhole;
+    // Pixel u's k samples are the supersampled pixels k u .. k u + k - 1, centred on k u + (k - 1) / 2:
+    // the supersampled camera is (k fx, k cx + (k - 1) / 2), and likewise for y.
+    const double offset = 0.5 * (k - 1);
+    const Eigen::Matrix4d P = gl_projection(k * c.fx, k * c.fy, k * c.cx + offset, k * c.cy + offset, k * c.width,
+                                            k * c.height, options.near_m, options.far_m);
+    glViewport(0, 0, k * c.width, k * c.height);
+    const float g = static_cast<float>(options.background / 255.0);
+    glClearColor(g, g, g, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(P.data());
+    glMatrixMode(GL_MODELVIEW);
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+    for (const Tag& tag : scene.tags) {
+      const Texture& t = texture(tag);
+      const Eigen::Matrix4d M = (T_camera_world * tag.T_world_tag).matrix();
+      glLoadMatrixd(M.data());
+      glBindTexture(GL_TEXTURE_2D, t.name);
+      const double h = t.half_extent_per_side * tag.side;
+      // Texture row 0 is the bitmap's top row, at tag y = -h: the tag frame's x, y are the bitmap's.
+      glBegin(GL_QUADS);
+      glTexCoord2d(0, 0), glVertex3d(-h, -h, 0);
+      glTexCoord2d(1, 0), glVertex3d(h, -h, 0);
+      glTexCoord2d(1, 1), glVertex3d(h, h, 0);
+      glTexCoord2d(0, 1), glVertex3d(-h, h, 0);
+      glEnd();
+    }
+    glFinish();
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+      throw std::runtime_error("render: GL error " + std::to_string(error));
+    }
+  }
+
+  void apply_distortion(const CameraCalibration& camera, cv::Mat& image) {
+    if (!camera.has_distortion()) return;
+    const PinholeCamera& c = camera.pinhole;
+    if (distortion_map_x.empty() || distortion_camera.distortion != camera.distortion ||
+        distortion_camera.pinhole.width != c.width || distortion_camera.pinhole.height != c.height ||
+        distortion_camera.pinhole.fx != c.fx || distortion_camera.pinhole.fy != c.fy ||
+        distortion_camera.pinhole.cx != c.cx || distortion_camera.pinhole.cy != c.cy) {
+      // Each pixel of the distorted image looks up where its ray lands in the ideal image.
+      std::vector<cv::Point2f> distorted;
+      distorted.reserve(static_cast<std::size_t>(c.width) * c.height);
+      for (int v = 0; v < c.height; ++v) {
+        for (int u = 0; u < c.width; ++u) distorted.emplace_back(static_cast<float>(u), static_cast<float>(v));
+      }
+      const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+      std::vector<cv::Point2f> ideal;
+      cv::undistortPoints(distorted, ideal, K, camera.distortion, cv::noArray(), K);
+      cv::Mat map = cv::Mat(ideal, true).reshape(2, c.height);
+      std::vector<cv::Mat> xy;
+      cv::split(map, xy);
+      distortion_map_x = xy[0];
+      distortion_map_y = xy[1];
+      distortion_camera = camera;
+    }
+    cv::Mat out;
+    cv::remap(image, out, distortion_map_x, distortion_map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+              cv::Scalar(options.background));
+    image = out;
+  }
+
+  cv::Mat render(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
+    validate(scene.camera);
+    const PinholeCamera& c = scene.camera.pinhole;
+    const int k = options.supersampling;
+    make_current(k * c.width, k * c.height);
+    draw(scene, T_world_camera, k);
+    const cv::Mat rgba(k * c.height, k * c.width, CV_8UC4, buffer.data());
+    cv::Mat grey;
+    cv::extractChannel(rgba, grey, 0);
+    const bool degrade = (options.distort && scene.camera.has_distortion()) || options.blur_sigma > 0.0 ||
+                         options.noise_sigma > 0.0;
+    cv::Mat image;
+    // INTER_AREA with an integer factor is the box filter that averages each pixel's samples.
+    cv::resize(grey, image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
+    if (!degrade) return image;
+    image.convertTo(image, CV_32F);
+    if (options.distort) apply_distortion(scene.camera, image);
+    if (options.blur_sigma > 0.0) cv::GaussianBlur(image, image, cv::Size(), options.blur_sigma);
+    if (options.noise_sigma > 0.0) {
+      cv::Mat noise(image.size(), CV_32F);
+      rng.fill(noise, cv::RNG::NORMAL, 0.0, options.noise_sigma);
+      image += noise;
+    }
+    image.convertTo(image, CV_8U);
+    return image;
+  }
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+cv::Mat Renderer::render(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
+  return impl_->render(scene, T_world_camera);
+}
+
+}  // namespace esm

@@ -1,0 +1,124 @@
+// The rendered camera and the vision pipeline together: detected corners against the corners the
+// camera model projects, over poses a servoing run meets.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
+#include "esm/renderer.hpp"
+#include "esm/scene.hpp"
+#include "esm/vision_pipeline.hpp"
+
+namespace esm {
+namespace {
+
+struct ViewSample {
+  double distance_m;
+  double tilt_rad;
+  double roll_rad;
+  Scene scene;
+  Eigen::Isometry3d T_world_camera;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+// Whether the whole bitmap (white border included, 10/8 of the side for tag36h11) is in the image
+// with a margin, and the shortest side of the black square is at least min_side_px.
+bool well_framed(const Scene& scene, const Eigen::Isometry3d& T_world_camera, double min_side_px) {
+  const PinholeCamera& c = scene.camera.pinhole;
+  const Eigen::Isometry3d T_camera_tag = T_world_camera.inverse() * scene.tags[0].T_world_tag;
+  std::array<Eigen::Vector2d, 4> px;
+  const auto inner = tag_corners(scene.tags[0].side);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d outer = T_camera_tag * (inner[k] * 10.0 / 8.0);
+    if (visibility(c, outer, 3.0) != Visibility::visible) return false;
+    px[k] = *project_to_pixel(c, T_camera_tag * inner[k]);
+  }
+  for (int k = 0; k < 4; ++k) {
+    if ((px[k] - px[(k + 1) % 4]).norm() < min_side_px) return false;
+  }
+  return true;
+}
+
+// Distance, tilt (about a random axis in the tag plane) and in-plane rotation are drawn uniformly;
+// then the tag's side is drawn until the tag fits the image and is wide enough.
+std::vector<ViewSample> sample_views(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const double pi = std::numbers::pi;
+  std::vector<ViewSample> views;
+  while (static_cast<int>(views.size()) < count) {
+    ViewSample v;
+    v.distance_m = uniform(0.3, 2.0);
+    v.tilt_rad = uniform(0.0, 50.0 * pi / 180.0);
+    v.roll_rad = uniform(-pi, pi);
+    const double axis_angle = uniform(0.0, 2.0 * pi);
+    const Eigen::Vector3d tilt_axis(std::cos(axis_angle), std::sin(axis_angle), 0.0);
+    Eigen::Isometry3d T_camera_tag = Eigen::Isometry3d::Identity();
+    T_camera_tag.linear() = (Eigen::AngleAxisd(v.roll_rad, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(v.tilt_rad, tilt_axis)).toRotationMatrix();
+    const Eigen::Vector2d off_axis(uniform(-0.1, 0.1), uniform(-0.08, 0.08));
+    T_camera_tag.translation() = v.distance_m * Eigen::Vector3d(off_axis.x(), off_axis.y(), 1.0).normalized();
+    v.scene.tags = {Tag{}};
+    v.T_world_camera = T_camera_tag.inverse();
+    for (int attempt = 0; attempt < 200; ++attempt) {
+      v.scene.tags[0].side = std::exp(uniform(std::log(0.02), std::log(0.5)));
+      if (well_framed(v.scene, v.T_world_camera, 40.0)) {
+        views.push_back(v);
+        break;
+      }
+    }
+  }
+  return views;
+}
+
+TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
+  const auto views = sample_views(60, 2004);
+  Renderer renderer;
+  std::vector<double> corner_error_px, depth_error, distance, tilt, roll;
+  for (const ViewSample& v : views) {
+    VisionPipeline pipeline(v.scene);
+    const FrameFeatures f = pipeline.process(make_frame(renderer.render(v.scene, v.T_world_camera), 0, "render"));
+    ASSERT_EQ(f.tags.size(), 1u) << "distance " << v.distance_m << " m, tilt " << v.tilt_rad << " rad, side "
+                                 << v.scene.tags[0].side << " m";
+    ASSERT_EQ(f.tags[0].id, v.scene.tags[0].id);
+    const SceneFeatures truth = features_seen_from(v.scene, v.T_world_camera);
+    ASSERT_EQ(f.corners.size(), truth.keys.size());
+    for (std::size_t i = 0; i < truth.keys.size(); ++i) {
+      ASSERT_EQ(f.corners[i].key, truth.keys[i]);
+      const Eigen::Vector2d true_px =
+          normalised_to_pixel(v.scene.camera.pinhole, truth.features.xy.col(static_cast<Eigen::Index>(i)));
+      const double true_depth = truth.features.depth(static_cast<Eigen::Index>(i));
+      corner_error_px.push_back((f.corners[i].pixel - true_px).norm());
+      depth_error.push_back(std::abs(f.corners[i].depth - true_depth) / true_depth);
+    }
+    distance.push_back(v.distance_m);
+    tilt.push_back(v.tilt_rad * 180.0 / std::numbers::pi);
+    roll.push_back(std::abs(v.roll_rad) * 180.0 / std::numbers::pi);
+  }
+  std::printf("%zu views: distance %.2f-%.2f m, tilt %.1f-%.1f deg, |roll| %.1f-%.1f deg\n", views.size(),
+              *std::min_element(distance.begin(), distance.end()), max_of(distance),
+              *std::min_element(tilt.begin(), tilt.end()), max_of(tilt),
+              *std::min_element(roll.begin(), roll.end()), max_of(roll));
+  std::printf("corner error: median %.3f px, max %.3f px; depth error: median %.3f %%, max %.3f %%\n",
+              median(corner_error_px), max_of(corner_error_px), 100 * median(depth_error), 100 * max_of(depth_error));
+  EXPECT_LE(median(corner_error_px), 0.25);
+  EXPECT_LE(max_of(corner_error_px), 1.0);
+  EXPECT_LE(median(depth_error), 0.01);
+}
+
+}  // namespace
+}  // namespace esm

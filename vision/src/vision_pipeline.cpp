@@ -1,0 +1,54 @@
+#include "esm/vision_pipeline.hpp"
+
+#include "esm/grey_image.hpp"
+
+namespace esm {
+
+namespace {
+
+const CameraCalibration& validated(const CameraCalibration& camera) {
+  validate(camera);
+  return camera;
+}
+
+}  // namespace
+
+VisionPipeline::VisionPipeline(const CameraCalibration& camera, TagSizes sizes, const AprilTagOptions& options)
+    : camera_(validated(camera)), sizes_(std::move(sizes)), detector_(options) {}
+
+VisionPipeline::VisionPipeline(const Scene& scene, const AprilTagOptions& options)
+    : VisionPipeline(scene.camera, tag_sizes(scene, options.family), options) {}
+
+FrameFeatures VisionPipeline::process(const Frame& frame) {
+  std::vector<std::string> notes = frame.notes;
+  std::string problem = frame.problem;
+  cv::Mat grey = frame.grey;
+  // Frames from our sources are already grey; one made by hand may not be.
+  if (problem.empty() && grey.type() != CV_8UC1) {
+    GreyImage converted = to_grey8(grey);
+    grey = converted.grey;
+    problem = converted.problem;
+    if (!converted.note.empty()) notes.push_back(converted.note);
+  }
+  if (problem.empty() && grey.empty()) problem = "empty image";
+  if (!problem.empty()) {
+    FrameFeatures out;
+    out.utime = frame.utime;
+    out.name = frame.name;
+    out.problem = problem;
+    out.notes = notes;
+    return out;
+  }
+  FrameFeatures out = corner_features(detector_.detect(grey), sizes_, camera_);
+  out.utime = frame.utime;
+  out.name = frame.name;
+  out.notes.insert(out.notes.begin(), notes.begin(), notes.end());
+  const PinholeCamera& c = camera_.pinhole;
+  if (grey.cols != c.width || grey.rows != c.height) {
+    out.notes.push_back("image is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                        " but the calibration is for " + std::to_string(c.width) + "x" + std::to_string(c.height));
+  }
+  return out;
+}
+
+}  // namespace esm
