@@ -1,0 +1,13 @@
+esm_add_test(test_paper_claims
+  SOURCES paper_claims_test.cpp
+  LIBS esm_experiment
+  LABELS paper)
+esm_add_test(test_experiment
+  SOURCES ibvs_simulation_test.cpp
+  LIBS esm_experiment
+  LABELS unit)
+# Its own binary: it interposes malloc to count allocations.
+esm_add_test(test_experiment_allocation
+  SOURCES run_allocation_test.cpp
+  LIBS esm_experiment
+  LABELS unit)

@@ -1,0 +1,10 @@
+# esm_experiment: the headless simulator of the paper's experiments (IBVS runs, the toy problem of
+# Sec. V, the advance/retreat study of Sec. VI). Eigen and the maths and control libraries only.
+add_library(esm_experiment
+  src/run_failure.cpp
+  src/ibvs_simulation.cpp
+  src/toy_problem.cpp
+  src/advance_retreat_study.cpp
+  src/convergence_order.cpp)
+target_include_directories(esm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(esm_experiment PUBLIC esm_control esm_math PRIVATE esm_warnings)
