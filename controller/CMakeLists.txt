@@ -5,3 +5,4 @@ add_library(esm_control
   src/visual_servo.cpp)
 target_include_directories(esm_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_control PUBLIC esm_math PRIVATE esm_warnings)
+add_subdirectory(process)

@@ -1,0 +1,53 @@
+#pragma once
+// One features message, copied into fixed-capacity storage so that the control loop never allocates.
+// The LCM thread fills a frame from each message (features_message.hpp) and hands it to the loop;
+// a message that contradicts itself becomes a frame with a problem, which commands zero.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "esm/corner_key.hpp"
+
+namespace esm {
+
+// Points one frame can hold: 64 tags. The configured limit (ControllerConfig::max_points) is lower.
+inline constexpr int kFrameCapacity = 256;
+
+struct FeaturePoint {
+  CornerKey key;
+  double u = 0.0, v = 0.0;  // px
+  double x = 0.0, y = 0.0;  // normalised, camera frame
+  double z = 0.0;           // m, depth
+};
+
+enum class FrameProblem {
+  none,
+  negative_count,      // n < 0
+  count_mismatch,      // n disagrees with the number of points sent
+  too_many_points,     // more points than the controller accepts
+  bad_corner,          // a corner index outside 0..3
+  duplicate_key,       // two points with the same (tag id, corner)
+  non_finite,          // NaN or infinity in a coordinate or a depth
+  non_positive_depth,  // Z <= 0
+};
+
+std::string_view describe(FrameProblem problem);
+
+struct FeatureFrame {
+  std::int64_t seq = -1;
+  std::int64_t utime = 0;       // us, the image's exposure
+  std::int64_t arrival_ns = 0;  // CLOCK_MONOTONIC, when the controller received it
+  int camera_id = 0;
+  int n = 0;                    // points held; 0 when the message was refused
+  int sent = 0;                 // points the message announced
+  FrameProblem problem = FrameProblem::none;
+  std::array<FeaturePoint, kFrameCapacity> points{};
+};
+
+// The same image: stepping twice on one frame would advance the quasi-Newton laws' memory twice.
+inline bool same_image(const FeatureFrame& a, std::int64_t seq, std::int64_t utime) {
+  return a.seq == seq && a.utime == utime;
+}
+
+}  // namespace esm

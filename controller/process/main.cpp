@@ -1,0 +1,303 @@
+// esm-controller: the visual servo. LCM runs on its own thread and hands the latest FEATURES to a
+// fixed-rate loop (absolute CLOCK_MONOTONIC deadlines) through a triple buffer; the loop publishes
+// TWIST on every tick, CONTROLLER_STATUS at 10 Hz and CONTROLLER_CONFIG once a second.
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "esm/controller_core.hpp"
+#include "esm/controller_messages.hpp"
+#include "esm/controller_status_t.hpp"
+#include "esm/features_message.hpp"
+#include "esm/flag_parser.hpp"
+#include "esm/latest_value.hpp"
+#include "esm/lcm_url.hpp"
+#include "esm/loop_statistics.hpp"
+#include "esm/process_clock.hpp"
+#include "esm/stop_signal.hpp"
+
+namespace esm {
+namespace {
+
+struct ProcessConfig {
+  std::string lcm_url = default_lcm_url();
+  double rate = 100.0;         // Hz, control loop
+  double camera_rate = 30.0;   // Hz, of the features: sets the defaults of stale_after and the step period
+  double stale_after = 0.0;    // s, 0 = 3 camera periods
+  double status_rate = 10.0;   // Hz
+  std::string law = "pmj";
+  double gain = 0.5;
+  bool adaptive_gain = false;
+  double max_linear = 0.5, max_angular = 1.0;
+  bool no_saturation = false;
+  std::string desired_file;    // teach file; empty = from the scene and desired pose
+  std::string scene = ESM_DEFAULT_SCENE;
+  Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
+  int min_points = 4, max_points = 64;
+  double converged_px = 0.5;
+  int converged_frames = 10;
+  std::string features_channel = "FEATURES", twist_channel = "TWIST";
+  std::string status_channel = "CONTROLLER_STATUS", config_channel = "CONTROLLER_CONFIG";
+  bool realtime = false;
+  int priority = 80;
+  double duration = 0.0;
+};
+
+std::string law_names() {
+  std::string names;
+  for (const Law<6>& law : laws<6>()) names += (names.empty() ? "" : ", ") + std::string(law.info.name);
+  return names;
+}
+
+std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
+  FlagParser flags("esm-controller",
+                   "Visual servo: matches FEATURES to the desired features by (tag id, corner), runs the control\n"
+                   "law at a fixed rate and publishes TWIST (every tick), CONTROLLER_STATUS and CONTROLLER_CONFIG.\n"
+                   "Laws: " + law_names() + ".");
+  flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
+  flags.add("rate", "control loop rate, Hz (up to 1000)", c.rate);
+  flags.add("camera-rate", "rate of the features, Hz: sets the stale threshold and the step period", c.camera_rate);
+  flags.add("stale-after", "s after which features are stale and the twist zero (0 = 3 camera periods)", c.stale_after);
+  flags.add("status-rate", "CONTROLLER_STATUS rate, Hz", c.status_rate);
+  flags.add("law", "control law", c.law);
+  flags.add("gain", "constant gain lambda, 1/s", c.gain);
+  flags.add_switch("adaptive-gain", "ViSP's adaptive gain instead of a constant one", c.adaptive_gain);
+  flags.add("max-linear", "velocity limit |v|, m/s", c.max_linear);
+  flags.add("max-angular", "velocity limit |omega|, rad/s", c.max_angular);
+  flags.add_switch("no-saturation", "do not limit the twist", c.no_saturation);
+  flags.add("desired-file", "desired features saved by 'tools/esm teach' (else from --scene and --desired-pose)",
+            c.desired_file);
+  flags.add("scene", "scene file, for desired features from a pose", c.scene);
+  flags.add_custom("desired-pose", "TX,TY,TZ,RX,RY,RZ", "desired T_world_camera: translation (m), rotation vector (rad)",
+                   "0,0,-1,0,0,0", [&c](std::string_view v) {
+                     const auto a = parse_array<6>(v);
+                     for (int i = 0; i < 6; ++i) c.desired_pose(i) = a[static_cast<std::size_t>(i)];
+                   });
+  flags.add("min-points", "fewer matched points command zero", c.min_points);
+  flags.add("max-points", "largest features message accepted", c.max_points);
+  flags.add("converged-px", "px: the state is converged when every point is closer than this", c.converged_px);
+  flags.add("converged-frames", "consecutive frames below --converged-px before 'converged'", c.converged_frames);
+  flags.add("features-channel", "input channel", c.features_channel);
+  flags.add("twist-channel", "output channel of the twist", c.twist_channel);
+  flags.add("status-channel", "output channel of the status", c.status_channel);
+  flags.add("config-channel", "output channel of the configuration", c.config_channel);
+  flags.add_switch("realtime", "SCHED_FIFO for the loop and mlockall (warns when not allowed)", c.realtime);
+  flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
+  flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
+  if (auto code = flags.parse(argc, argv)) return code;
+  std::optional<std::string> problem;
+  if (!(c.rate > 0.0 && c.rate <= 1000.0)) problem = "--rate must be in (0, 1000] Hz";
+  else if (!(c.camera_rate > 0.0)) problem = "--camera-rate must be positive";
+  else if (!(c.stale_after >= 0.0)) problem = "--stale-after must be non-negative";
+  else if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) problem = "--status-rate must be in (0, --rate]";
+  else if (find_law<6>(c.law) == nullptr) problem = "unknown --law '" + c.law + "'; one of: " + law_names();
+  else if (c.realtime && !(c.priority >= 1 && c.priority <= 99)) problem = "--priority must be in 1..99";
+  else if (!(c.duration >= 0.0)) problem = "--duration must be non-negative";
+  if (problem) {
+    std::cerr << "esm-controller: " << *problem << "\n";
+    return 2;
+  }
+  return std::nullopt;
+}
+
+// The one place where flags become the controller's configuration.
+ControllerConfig controller_config(const ProcessConfig& c) {
+  ControllerConfig config;
+  config.servo.law = find_law<6>(c.law);
+  config.servo.gain.constant = c.gain;
+  config.servo.gain.adaptive = c.adaptive_gain;
+  config.servo.saturation =
+      c.no_saturation ? std::nullopt : std::optional<Saturation>(Saturation{c.max_linear, c.max_angular});
+  config.servo.period = 1.0 / c.camera_rate;
+  config.min_points = c.min_points;
+  config.max_points = c.max_points;
+  config.stale_after = c.stale_after > 0.0 ? c.stale_after : 3.0 / c.camera_rate;
+  config.converged_px = c.converged_px;
+  config.converged_frames = c.converged_frames;
+  const Scene scene = load_scene(c.scene);
+  config.fx = scene.camera.pinhole.fx;
+  config.fy = scene.camera.pinhole.fy;
+  config.desired = c.desired_file.empty() ? desired_from_scene(scene, pose_from_vector(c.desired_pose), c.min_points)
+                                          : load_desired_features(c.desired_file);
+  return config;
+}
+
+class FeatureInput {
+ public:
+  FeatureInput(LatestValue<FeatureFrame>& latest, int max_points) : latest_(latest), max_points_(max_points) {}
+  void on_features(const lcm::ReceiveBuffer*, const std::string&, const features_t* msg) {
+    frame_from_message(*msg, monotonic_ns(), max_points_, latest_.write_slot());
+    latest_.publish();
+  }
+
+ private:
+  LatestValue<FeatureFrame>& latest_;
+  int max_points_;
+};
+
+void go_realtime(int priority) {
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+    std::cerr << "esm-controller: warning: mlockall failed (" << std::strerror(errno)
+              << "); pages may be swapped out under memory pressure\n";
+  }
+  sched_param param{};
+  param.sched_priority = priority;
+  if (const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); err != 0) {
+    std::cerr << "esm-controller: warning: SCHED_FIFO refused (" << std::strerror(err)
+              << "); the loop runs at normal priority (needs CAP_SYS_NICE or an rtprio limit)\n";
+  }
+}
+
+// A publisher that encodes into a buffer made once, so publishing allocates nothing.
+template <typename Message>
+class Encoder {
+ public:
+  explicit Encoder(int capacity) : buffer_(static_cast<std::size_t>(capacity)) {}
+  void publish(lcm::LCM& lcm, const std::string& channel, const Message& msg) {
+    const int size = msg.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
+    if (size > 0) lcm.publish(channel, buffer_.data(), static_cast<unsigned>(size));
+  }
+
+ private:
+  std::vector<std::uint8_t> buffer_;
+};
+
+int run(const ProcessConfig& pc) {
+  ControllerConfig config;
+  try {
+    config = controller_config(pc);
+  } catch (const std::exception& e) {
+    std::cerr << "esm-controller: " << e.what() << "\n";
+    return 1;
+  }
+  if (auto problem = validate(config)) {
+    std::cerr << "esm-controller: " << *problem << "\n";
+    return 2;
+  }
+  lcm::LCM lcm(pc.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "esm-controller: cannot open LCM at '" << pc.lcm_url << "'\n";
+    return 1;
+  }
+  const std::int64_t controller_id = realtime_us();
+  const controller_config_t config_msg = config_message(config, controller_id, controller_id);
+  ControllerCore core(config);
+
+  auto latest = std::make_unique<LatestValue<FeatureFrame>>();
+  FeatureInput input(*latest, config.max_points);
+  lcm.subscribe(pc.features_channel, &FeatureInput::on_features, &input);
+  install_stop_handlers();
+  std::atomic<bool> running{true};
+  std::thread lcm_thread([&lcm, &running] {
+    while (running.load() && !stop_requested()) lcm.handleTimeout(50);
+  });
+  if (pc.realtime) go_realtime(pc.priority);
+
+  twist_t twist{};
+  twist.controller_id = controller_id;
+  twist.law = config.servo.law->info.name;
+  Encoder<twist_t> twist_out(twist.getEncodedSize());
+  controller_status_t status{};
+  status.controller_id = controller_id;
+  status.law = twist.law;
+  status.message.reserve(128);
+  status.period_nominal = 1.0 / pc.rate;
+  Encoder<controller_status_t> status_out(status.getEncodedSize() + 128);
+
+  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / pc.rate));
+  const int status_every = std::max(1, static_cast<int>(std::lround(pc.rate / pc.status_rate)));
+  const int config_every = std::max(1, static_cast<int>(std::lround(pc.rate)));
+  LoopStatistics stats(1.0 / pc.rate, 2 * status_every);
+  std::cerr << "esm-controller: " << config.servo.law->info.name << ", " << config.desired.size()
+            << " desired points, loop " << pc.rate << " Hz, stale after " << config.stale_after << " s, id "
+            << controller_id << "\n";
+  lcm.publish(pc.config_channel, &config_msg);
+
+  const std::int64_t start_ns = monotonic_ns();
+  PeriodicSchedule schedule(period_ns, start_ns);
+  std::int64_t last_wake_ns = start_ns;
+  bool have_frame = false;
+  ControllerState last_state = ControllerState::waiting;
+  std::int64_t seq = 0;
+  for (; !stop_requested(); ++seq) {
+    schedule.wait();
+    const std::int64_t wake_ns = monotonic_ns();
+    have_frame = latest->take() || have_frame;
+    const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
+    fill_twist_message(tick, realtime_us(), seq, twist);
+    twist_out.publish(lcm, pc.twist_channel, twist);
+
+    if (tick.state != last_state) {
+      std::fprintf(stderr, "esm-controller: %.*s -> %.*s (error %.3f px, %d points)\n",
+                   static_cast<int>(describe(last_state).size()), describe(last_state).data(),
+                   static_cast<int>(describe(tick.state).size()), describe(tick.state).data(),
+                   tick.step->error_px_max, tick.step->points_used);
+      last_state = tick.state;
+    }
+    if (seq % status_every == 0) {
+      const LoopSummary s = stats.take();
+      const StepResult& step = *tick.step;
+      status.utime = twist.utime;
+      status.state = static_cast<std::int8_t>(tick.state);
+      status.twist_status = static_cast<std::int8_t>(tick.status);
+      const std::string_view words =
+          step.problem != FrameProblem::none && tick.status != TwistStatus::stale ? describe(step.problem) : describe(tick.status);
+      status.message.assign(words.data(), words.size());
+      status.features_seq = step.features_seq;
+      status.features_age = tick.features_age;
+      status.error_norm = step.error_norm;
+      status.error_px_max = step.error_px_max;
+      status.error_px_rms = step.error_px_rms;
+      status.points_seen = step.points_seen;
+      status.points_used = step.points_used;
+      status.ticks = seq + 1;
+      status.period_mean = s.period_mean;
+      status.period_min = s.period_min;
+      status.period_max = s.period_max;
+      status.jitter_p99 = s.jitter_p99;
+      status.deadline_misses = schedule.missed();
+      status.step_time_mean = s.step_time_mean;
+      status.step_time_max = s.step_time_max;
+      status_out.publish(lcm, pc.status_channel, status);
+    }
+    if (seq % config_every == 0 && seq > 0) lcm.publish(pc.config_channel, &config_msg);
+    const std::int64_t done_ns = monotonic_ns();
+    if (seq > 0) stats.record(static_cast<double>(wake_ns - last_wake_ns) * 1e-9, static_cast<double>(done_ns - wake_ns) * 1e-9);
+    last_wake_ns = wake_ns;
+    if (pc.duration > 0.0 && static_cast<double>(done_ns - start_ns) * 1e-9 >= pc.duration) break;
+  }
+  // A clean stop commands zero rather than leaving the last twist to the robot's watchdog.
+  TickResult stop;
+  stop.status = TwistStatus::stale;
+  stop.step = &core.last_step();
+  fill_twist_message(stop, realtime_us(), seq, twist);
+  twist_out.publish(lcm, pc.twist_channel, twist);
+  std::cerr << "esm-controller: stopped after " << seq << " ticks, " << schedule.missed() << " deadline misses, final "
+            << describe(last_state) << " at " << core.last_step().error_px_max << " px\n";
+  running.store(false);
+  lcm_thread.join();
+  return 0;
+}
+
+}  // namespace
+}  // namespace esm
+
+int main(int argc, char** argv) {
+  esm::ProcessConfig config;
+  if (auto code = esm::parse(argc, argv, config)) return *code;
+  return esm::run(config);
+}

@@ -1,0 +1,137 @@
+// esm-teach: teach-by-showing. Records the features the camera sees now (the camera held at the goal)
+// and saves them as the controller's desired features (--desired-file of esm-controller).
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "esm/desired_features.hpp"
+#include "esm/features_message.hpp"
+#include "esm/flag_parser.hpp"
+#include "esm/lcm_url.hpp"
+#include "esm/process_clock.hpp"
+#include "esm/stop_signal.hpp"
+
+namespace esm {
+namespace {
+
+struct TeachConfig {
+  std::string lcm_url = default_lcm_url();
+  std::string out;
+  std::string features_channel = "FEATURES";
+  int frames = 10;    // averaged
+  int skip = 3;       // first frames ignored, while the pipeline settles
+  double timeout = 10.0;
+};
+
+struct Sum {
+  FeaturePoint mean;
+  int count = 0;
+};
+
+class Recorder {
+ public:
+  explicit Recorder(const TeachConfig& c) : config_(c) {}
+  void on_features(const lcm::ReceiveBuffer*, const std::string&, const features_t* msg) {
+    FeatureFrame& frame = *frame_;
+    frame_from_message(*msg, monotonic_ns(), kFrameCapacity, frame);
+    if (frame.problem != FrameProblem::none) {
+      std::cerr << "esm-teach: skipping features " << msg->seq << ": " << describe(frame.problem) << "\n";
+      return;
+    }
+    if (seen_++ < config_.skip) return;
+    for (int i = 0; i < frame.n; ++i) {
+      const FeaturePoint& p = frame.points[static_cast<std::size_t>(i)];
+      Sum& s = sums_[p.key];
+      s.mean.key = p.key;
+      s.mean.u += p.u;
+      s.mean.v += p.v;
+      s.mean.x += p.x;
+      s.mean.y += p.y;
+      s.mean.z += p.z;
+      ++s.count;
+    }
+    ++recorded_;
+  }
+  bool done() const { return recorded_ >= config_.frames; }
+  int recorded() const { return recorded_; }
+
+  // The points seen in every recorded frame, averaged.
+  DesiredFeatures desired() const {
+    DesiredFeatures out;
+    for (const auto& [key, s] : sums_) {
+      if (s.count != recorded_) continue;
+      const double k = 1.0 / s.count;
+      out.push_back({key, s.mean.u * k, s.mean.v * k, s.mean.x * k, s.mean.y * k, s.mean.z * k});
+    }
+    return out;
+  }
+
+ private:
+  const TeachConfig& config_;
+  std::unique_ptr<FeatureFrame> frame_ = std::make_unique<FeatureFrame>();
+  std::map<CornerKey, Sum> sums_;
+  int seen_ = 0;
+  int recorded_ = 0;
+};
+
+int run(const TeachConfig& c) {
+  lcm::LCM lcm(c.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "esm-teach: cannot open LCM at '" << c.lcm_url << "'\n";
+    return 1;
+  }
+  Recorder recorder(c);
+  lcm.subscribe(c.features_channel, &Recorder::on_features, &recorder);
+  install_stop_handlers();
+  const std::int64_t end_ns = monotonic_ns() + static_cast<std::int64_t>(c.timeout * 1e9);
+  while (!recorder.done() && !stop_requested() && monotonic_ns() < end_ns) lcm.handleTimeout(100);
+  if (!recorder.done()) {
+    std::cerr << "esm-teach: only " << recorder.recorded() << " of " << c.frames << " frames on "
+              << c.features_channel << " within " << c.timeout << " s; is esm-vision running?\n";
+    return 1;
+  }
+  DesiredFeatures desired = recorder.desired();
+  try {
+    normalise(desired);
+    if (desired.size() < 4) throw std::runtime_error("fewer than 4 points were seen in every frame");
+    save_desired_features(c.out, desired);
+  } catch (const std::exception& e) {
+    std::cerr << "esm-teach: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "esm-teach: " << desired.size() << " desired points, the mean of " << recorder.recorded()
+            << " frames, written to " << c.out << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace esm
+
+int main(int argc, char** argv) {
+  esm::TeachConfig c;
+  esm::FlagParser flags("esm-teach",
+                        "Teach-by-showing: averages the features on FEATURES over a few frames and saves them as\n"
+                        "desired features for esm-controller --desired-file. Hold the camera at the goal first.");
+  flags.add("out", "file to write (required)", c.out);
+  flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
+  flags.add("features-channel", "input channel", c.features_channel);
+  flags.add("frames", "frames to average", c.frames);
+  flags.add("skip", "frames to ignore first", c.skip);
+  flags.add("timeout", "seconds to wait for the frames", c.timeout);
+  if (auto code = flags.parse(argc, argv)) return *code;
+  std::optional<std::string> problem;
+  if (c.out.empty()) problem = "--out FILE is required";
+  else if (c.frames < 1) problem = "--frames must be at least 1";
+  else if (c.skip < 0) problem = "--skip must be non-negative";
+  else if (!(c.timeout > 0.0)) problem = "--timeout must be positive";
+  if (problem) {
+    std::cerr << "esm-teach: " << *problem << "\n";
+    return 2;
+  }
+  return esm::run(c);
+}

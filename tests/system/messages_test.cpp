@@ -1,0 +1,145 @@
+// What crosses a process boundary or a file comes back exactly as it left.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "controller_fixture.hpp"
+#include "esm/controller_messages.hpp"
+#include "esm/features_message.hpp"
+#include "esm/flag_parser.hpp"
+#include "esm/lcm_url.hpp"
+
+namespace esm {
+namespace {
+
+std::filesystem::path temp_file(const std::string& name) {
+  return std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+}
+
+TEST(DesiredFeatures, ATeachFileReadsBackTheSameDoubles) {
+  const DesiredFeatures d = desired_from_scene(testing::two_tag_scene(), testing::kStart);
+  const auto path = temp_file("teach.txt");
+  save_desired_features(path, d);
+  const DesiredFeatures back = load_desired_features(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.size(), d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    EXPECT_EQ(back[i].key, d[i].key);
+    EXPECT_EQ(back[i].u, d[i].u);
+    EXPECT_EQ(back[i].x, d[i].x);
+    EXPECT_EQ(back[i].y, d[i].y);
+    EXPECT_EQ(back[i].z, d[i].z);
+  }
+}
+
+TEST(DesiredFeatures, ABadTeachFileIsRefusedWithItsLine) {
+  const auto path = temp_file("bad_teach.txt");
+  std::ofstream(path) << "# comment\n0 0 1 2 0.1 0.2 1.0\n0 1 1 2 0.1 nope 1.0\n";
+  try {
+    load_desired_features(path);
+    FAIL() << "a bad line was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "0 0 1 2 0.1 0.2 -1.0\n";
+  EXPECT_THROW(load_desired_features(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+TEST(DesiredFeatures, FromTheSceneAreTheVisibleCornersSortedByKey) {
+  const DesiredFeatures d = desired_from_scene(testing::two_tag_scene(), testing::kGoal);
+  ASSERT_EQ(d.size(), 8u);
+  EXPECT_TRUE(std::is_sorted(d.begin(), d.end(), [](const auto& a, const auto& b) { return a.key < b.key; }));
+  EXPECT_EQ(d.front().key, (CornerKey{0, 0}));
+  EXPECT_EQ(d.back().key, (CornerKey{7, 3}));
+  // Tag 0's corner 0 is at (-0.15 - 0.1, +0.1, 0) in the world, 1 m in front of the camera.
+  EXPECT_NEAR(d.front().x, -0.25, 1e-12);
+  EXPECT_NEAR(d.front().y, 0.1, 1e-12);
+  EXPECT_NEAR(d.front().z, 1.0, 1e-12);
+  EXPECT_THROW(desired_from_scene(testing::two_tag_scene(), testing::camera_at(0, 0, 1, 0, 0, 0)), std::invalid_argument);
+}
+
+TEST(ControllerConfigMessage, CarriesEverythingTheTwistsDependOn) {
+  ControllerConfig c = testing::config_for(testing::two_tag_scene());
+  c.servo.law = find_law<6>("lm-current");
+  c.servo.gain = {1.25, true, 3.0, 0.3, 20.0};
+  c.servo.saturation = Saturation{0.2, 0.7};
+  c.servo.options = {1e-5, 0.02, DampingMatrix::levenberg, QuasiNewtonStart::identity};
+  c.servo.period = 1.0 / 30.0;
+  c.min_points = 5;
+  c.stale_after = 0.07;
+  const controller_config_t m = config_message(c, 42, 43);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  ASSERT_EQ(m.encode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
+  controller_config_t decoded;
+  ASSERT_GT(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0);
+  const ControllerConfig back = config_from_message(decoded);
+
+  EXPECT_EQ(back.servo.law, c.servo.law);
+  EXPECT_EQ(back.servo.gain.constant, 1.25);
+  EXPECT_TRUE(back.servo.gain.adaptive);
+  EXPECT_EQ(back.servo.gain.slope_at_zero, 20.0);
+  ASSERT_TRUE(back.servo.saturation.has_value());
+  EXPECT_EQ(back.servo.saturation->max_angular, 0.7);
+  EXPECT_EQ(back.servo.options.damping_matrix, DampingMatrix::levenberg);
+  EXPECT_EQ(back.servo.options.quasi_newton_start, QuasiNewtonStart::identity);
+  EXPECT_EQ(back.servo.options.pinv_threshold, 1e-5);
+  EXPECT_EQ(back.servo.period, c.servo.period);
+  EXPECT_EQ(back.min_points, 5);
+  EXPECT_EQ(back.stale_after, 0.07);
+  ASSERT_EQ(back.desired.size(), c.desired.size());
+  EXPECT_EQ(back.desired[3].x, c.desired[3].x);
+  EXPECT_EQ(back.desired[3].key, c.desired[3].key);
+
+  controller_config_t unknown = m;
+  unknown.law = "no-such-law";
+  EXPECT_THROW(config_from_message(unknown), std::invalid_argument);
+}
+
+TEST(FlagParser, FlagsOverrideTheConfigurationFileAndBadValuesAreNamed) {
+  const auto path = temp_file("flags.conf");
+  std::ofstream(path) << "# a run\nrate: 250\nlaw = \"jp-current\"\nverbose: true\n";
+  double rate = 100.0;
+  std::string law = "pmj";
+  bool verbose = false;
+  int points = 4;
+  FlagParser flags("test", "");
+  flags.add("rate", "", rate);
+  flags.add("law", "", law);
+  flags.add_switch("verbose", "", verbose);
+  flags.add("points", "", points);
+  const std::string config = path.string();
+  const char* argv[] = {"test", "--law=pmj", "--config", config.c_str(), "--points", "7"};
+  EXPECT_FALSE(flags.parse(6, argv).has_value());
+  EXPECT_EQ(rate, 250.0);
+  EXPECT_EQ(law, "pmj");
+  EXPECT_TRUE(verbose);
+  EXPECT_EQ(points, 7);
+
+  const char* bad[] = {"test", "--points", "seven"};
+  EXPECT_EQ(flags.parse(3, bad), 2);
+  const char* unknown[] = {"test", "--no-such-flag"};
+  EXPECT_EQ(flags.parse(2, unknown), 2);
+  std::filesystem::remove(path);
+}
+
+TEST(FlagParser, PosesAreSixNumbers) {
+  const auto a = parse_array<6>("0.1, -0.2,1e-3 0 [0] 1.5707963");
+  EXPECT_EQ(a[2], 1e-3);
+  EXPECT_EQ(a[5], 1.5707963);
+  EXPECT_THROW(parse_array<6>("1,2,3"), std::invalid_argument);
+  EXPECT_THROW(parse_array<6>("1,2,3,4,5,nan"), std::invalid_argument);
+}
+
+TEST(LcmUrl, ImageReceiversGetALargeSocketBuffer) {
+  EXPECT_EQ(with_receive_buffer("udpm://239.255.76.67:7667?ttl=0", 4194304),
+            "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");
+  EXPECT_EQ(with_receive_buffer("udpm://239.255.76.67:7667", 1000), "udpm://239.255.76.67:7667?recv_buf_size=1000");
+  EXPECT_EQ(with_receive_buffer("udpm://x:1?recv_buf_size=5", 1000), "udpm://x:1?recv_buf_size=5");
+  EXPECT_EQ(with_receive_buffer("memq://", 1000), "memq://");
+}
+
+}  // namespace
+}  // namespace esm

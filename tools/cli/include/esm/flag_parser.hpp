@@ -1,0 +1,63 @@
+#pragma once
+// Command-line flags of the processes: --name value, --name=value, and --config FILE whose lines are
+// "name: value" or "name = value" ('#' starts a comment). The command line overrides the file, so a
+// configuration file holds the defaults of a run and flags its variations.
+//
+// Each flag writes straight into a field of the process's configuration struct; the process then
+// validates that struct once. parse() prints usage for --help and a clear message for a bad flag.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace esm {
+
+class FlagParser {
+ public:
+  FlagParser(std::string program, std::string summary);
+
+  void add(std::string name, std::string help, double& target);
+  void add(std::string name, std::string help, int& target);
+  void add(std::string name, std::string help, std::int64_t& target);
+  void add(std::string name, std::string help, std::string& target);
+  // A switch: "--name" sets it, "--name=false" or "name: false" in a file clears it.
+  void add_switch(std::string name, std::string help, bool& target);
+  // Any other type: set() throws std::invalid_argument with the reason when the value is bad.
+  void add_custom(std::string name, std::string value_name, std::string help, std::string shown_default,
+                  std::function<void(std::string_view)> set);
+
+  // nullopt: carry on. Otherwise the exit code: 0 after --help, 2 after a bad flag or file.
+  std::optional<int> parse(int argc, const char* const* argv);
+  void print_usage(std::ostream& out) const;
+
+ private:
+  struct Flag {
+    std::string name, value_name, help, shown_default;
+    bool is_switch = false;
+    std::function<void(std::string_view)> set;
+  };
+  Flag* find(std::string_view name);
+  void apply(Flag& flag, std::string_view value, std::string_view where);
+  void apply_file(const std::string& path);
+
+  std::string program_, summary_;
+  std::vector<Flag> flags_;
+};
+
+// "a,b,c" (commas, spaces or YAML brackets) into exactly N finite numbers; throws std::invalid_argument otherwise.
+std::vector<double> parse_numbers(std::string_view text, std::size_t count);
+
+template <std::size_t N>
+std::array<double, N> parse_array(std::string_view text) {
+  const std::vector<double> v = parse_numbers(text, N);
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
+  return out;
+}
+
+}  // namespace esm
