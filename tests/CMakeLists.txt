@@ -7,7 +7,7 @@ function(esm_add_test name)
 endfunction()
 
 # One folder per area; each owns its CMakeLists.txt.
-foreach(dir math control experiments vision system)
+foreach(dir math control experiments domain vision system)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,161 @@
+#include "esm/domain_study.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "esm/domain_command.hpp"
+
+namespace esm {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_command(std::vector<std::string> args) {
+  args.insert(args.begin(), "domain");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  return run_domain_command(static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(DomainStudy, TheSameSeedGivesTheSameCsvWhateverTheThreads) {
+  const std::string a = ::testing::TempDir() + "domain_a.csv", b = ::testing::TempDir() + "domain_b.csv",
+                    c = ::testing::TempDir() + "domain_c.csv";
+  const std::vector<std::string> common{"--sweep", "combined", "--laws", "pmj,jp-current,bfgs", "--samples", "12",
+                                        "--noise-px", "0.5", "--focal-error", "0.05"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  ASSERT_EQ(run_command(with({"--seed", "7", "--threads", "1", "--csv", a})), 0);
+  ASSERT_EQ(run_command(with({"--seed", "7", "--threads", "2", "--csv", b})), 0);
+  ASSERT_EQ(run_command(with({"--seed", "8", "--threads", "2", "--csv", c})), 0);
+  const std::string first = slurp(a);
+  EXPECT_GT(std::count(first.begin(), first.end(), '\n'), 36);
+  EXPECT_EQ(first, slurp(b));
+  EXPECT_NE(first, slurp(c));
+}
+
+TEST(DomainStudy, BadFlagsAreRejectedWithAnExitCode) {
+  EXPECT_EQ(run_command({"--sweep", "sideways"}), 2);
+  EXPECT_EQ(run_command({"--laws", "pmj,nope"}), 2);
+  EXPECT_EQ(run_command({"--samples", "0"}), 2);
+  EXPECT_EQ(run_command({"--depth", "guess"}), 2);
+}
+
+TEST(DomainStudy, StartsFollowTheirSweepsAndSeeTheWholeTarget) {
+  const Eigen::Vector3d centre = default_target().rowwise().mean();
+  for (Sweep sweep : {Sweep::rz, Sweep::rotation, Sweep::translation, Sweep::combined}) {
+    DomainOptions options;
+    options.sweep = sweep;
+    double largest_angle = 0.0, largest_offset = 0.0;
+    for (long i = 0; i < 300; ++i) {
+      const DomainStart start = draw_start(options, i);
+      ASSERT_LT(start.redraws, 10000) << sweep_name(sweep);
+      largest_angle = std::max(largest_angle, start.angle);
+      largest_offset = std::max(largest_offset, start.translation);
+      const Eigen::Matrix3Xd seen = start.pose.inverse() * default_target();
+      for (Eigen::Index p = 0; p < seen.cols(); ++p) {
+        EXPECT_EQ(visibility(domain_camera(), seen.col(p)), Visibility::visible) << sweep_name(sweep) << " sample " << i;
+      }
+      EXPECT_NEAR(Eigen::AngleAxisd(start.pose.linear()).angle(), start.angle, 1e-9);
+      if (sweep == Sweep::rz) {
+        EXPECT_EQ(start.translation, 0.0);
+        EXPECT_NEAR(std::abs(start.pose.linear()(2, 2)), 1.0, 1e-12);  // about the optical axis only
+      }
+      if (sweep == Sweep::translation) {
+        EXPECT_EQ(start.angle, 0.0);
+      }
+    }
+    const double max_angle = sweep == Sweep::rz ? std::numbers::pi : 120 * kDeg;
+    if (sweep != Sweep::translation) {
+      EXPECT_LE(largest_angle, max_angle);
+      EXPECT_GT(largest_angle, 0.8 * max_angle) << "the draws should reach the sweep's far end";
+    }
+    if (sweep == Sweep::translation) {
+      EXPECT_LE(largest_offset, 0.5 * centre.norm());
+    }
+  }
+}
+
+// The paper's claim, in the running numbers: PMJ undoes any rotation about the optical axis by a pure
+// rotation (Fig. 5), so its path is the geodesic.
+TEST(DomainStudy, PmjConvergesFromEveryRzBelow170DegreesAlongTheGeodesic) {
+  DomainOptions options;
+  options.sweep = Sweep::rz;
+  options.laws = {find_law<6>("pmj")};
+  const std::vector<DomainRecord> records = run_domain_study(options);
+  ASSERT_EQ(records.size(), 1000u);
+  int checked = 0;
+  for (const DomainRecord& r : records) {
+    if (r.angle >= 170 * kDeg) continue;
+    ++checked;
+    EXPECT_TRUE(r.converged) << "angle " << r.angle / kDeg << " deg: " << failure_name(r.failure);
+    EXPECT_NEAR(r.path_ratio, 1.0, 1e-6) << "angle " << r.angle / kDeg << " deg";
+    EXPECT_LT(r.max_abs_tz, 1e-9);
+  }
+  EXPECT_GT(checked, 900);
+}
+
+// The advance problem (Fig. 2): with the Jacobian at the desired pose the camera moves towards the
+// target while it turns, and from 5pi/6 a real camera loses the target on the way.
+TEST(DomainStudy, JpDesiredLosesTheTargetFromFivePiOverSix) {
+  IbvsScenario scenario;
+  scenario.target = default_target();
+  scenario.start << 0, 0, 0, 0, 0, 5 * std::numbers::pi / 6;
+  scenario.camera = domain_camera();
+  IbvsRunOptions run;
+  run.servo.law = find_law<6>("jp-desired");
+  const IbvsResult result = run_ibvs(scenario, run);
+  EXPECT_FALSE(result.converged);
+  EXPECT_TRUE(result.failure == RunFailure::behind_camera || result.failure == RunFailure::left_fov)
+      << failure_name(result.failure);
+}
+
+// Image-based servoing converges to the taught image even with wrong intrinsics: the desired features
+// were measured through the same wrong camera.
+TEST(DomainStudy, WrongIntrinsicsStillReachTheTaughtImage) {
+  DomainOptions options;
+  options.sweep = Sweep::combined;
+  options.samples = 40;
+  options.max_angle = 20 * kDeg;
+  options.max_offset_ratio = 0.1;
+  options.laws = {find_law<6>("pmj"), find_law<6>("jp-current")};
+  options.perturbation.focal_error = 0.05;
+  options.perturbation.principal_error_px = 10.0;
+  for (const LawSummary& s : summarise(run_domain_study(options))) {
+    EXPECT_EQ(s.success.rate, 1.0) << s.law->info.name;
+    EXPECT_GT(s.median_path_ratio, 1.0) << s.law->info.name;
+  }
+}
+
+TEST(DomainStudy, PerturbationsChangeTheOutcome) {
+  DomainOptions clean;
+  clean.sweep = Sweep::combined;
+  clean.samples = 10;
+  clean.laws = {find_law<6>("pmj")};
+  DomainOptions noisy = clean;
+  noisy.perturbation.depth_scale = 1.3;
+  const auto a = run_domain_study(clean), b = run_domain_study(noisy);
+  int differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differing += a[i].iterations != b[i].iterations ? 1 : 0;
+  EXPECT_GT(differing, 0);
+  EXPECT_EQ(describe(noisy.perturbation), "depth x1.3");
+  EXPECT_EQ(describe(clean.perturbation), "none");
+}
+
+}  // namespace
+}  // namespace esm
