@@ -11,3 +11,8 @@ esm_add_test(test_experiment_allocation
   SOURCES run_allocation_test.cpp
   LIBS esm_experiment
   LABELS unit)
+esm_add_test(test_experiment_cli
+  SOURCES cli_test.cpp
+  LABELS unit)
+target_compile_definitions(test_experiment_cli PRIVATE ESM_EXPERIMENT_BINARY="$<TARGET_FILE:esm-experiment>")
+add_dependencies(test_experiment_cli esm-experiment)

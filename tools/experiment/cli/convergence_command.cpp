@@ -1,0 +1,91 @@
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include "commands.hpp"
+#include "esm/convergence_order.hpp"
+#include "io.hpp"
+
+namespace esm::cli {
+namespace {
+
+constexpr FlagSpec kFlags[] = {
+    {"start", "tx,ty,tz,rx,ry,rz", "the start (default 0.02,-0.01,0.03,0.02,-0.03,0.785398: rz = pi/4 and a small offset)"},
+    {"laws", "A,B,...", "the laws (default all)"},
+    {"max-iter", "N", "the most steps (default 200)"},
+    {"tol", "E", "converged when |Delta s| < E (default 1e-12)"},
+    kPointsFlag,
+    {"csv", "FILE", "the error sequences: law,iter,error_norm"},
+};
+constexpr Command kCommand{"convergence",
+                           "The steps each law needs to reach |Delta s| < 1e-12 with full steps (lambda = 1, dt = 1, "
+                           "no saturation), and the order q of convergence estimated from the last errors above 1e-14 "
+                           "as q = log(e[k+1]/e[k]) / log(e[k]/e[k-1]). Prints a Markdown table.",
+                           kFlags};
+
+std::string order_text(const std::optional<double>& order) {
+  if (!order) return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << *order;
+  return out.str();
+}
+
+}  // namespace
+
+int convergence_command(std::span<const char* const> args) {
+  const Flags flags(kCommand, args);
+  if (flags.help()) {
+    print_help(std::cout, kCommand);
+    return 0;
+  }
+  std::vector<std::string> all;
+  for (const Law<6>& law : laws<6>()) all.emplace_back(law.info.name);
+  std::vector<const Law<6>*> chosen;
+  for (const std::string& name : flags.list("laws", all)) chosen.push_back(&camera_law(name));
+
+  IbvsRunOptions options;
+  options.servo.gain.constant = 1.0;
+  options.servo.period = 1.0;
+  options.servo.saturation.reset();
+  options.max_iterations = flags.integer("max-iter", 200);
+  options.tolerance = flags.number("tol", 1e-12);
+  if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw UsageError("--max-iter and --tol must be positive");
+  IbvsScenario scenario;
+  scenario.target = target_from(flags);
+  const std::vector<double> start = flags.numbers("start", 6, {0.02, -0.01, 0.03, 0.02, -0.03, std::numbers::pi / 4});
+  scenario.start = Eigen::Map<const Vector6d>(start.data());
+
+  std::ofstream csv;
+  if (const auto path = flags.text("csv")) {
+    csv = open_output(*path);
+    csv << "law,iter,error_norm\n";
+  }
+  std::cout << "| law | paper | steps to 1e-12 | final error | order q | first errors |\n"
+            << "|---|---|---|---|---|---|\n";
+  std::vector<IbvsSample> trajectory;
+  std::vector<double> errors;
+  for (const Law<6>* law : chosen) {
+    options.servo.law = law;
+    const IbvsResult result = run_ibvs(scenario, options, &trajectory);
+    if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
+    errors.clear();
+    for (const IbvsSample& s : trajectory) {
+      errors.push_back(s.error_norm);
+      if (csv.is_open()) csv << law->info.name << ',' << s.iteration << ',' << s.error_norm << '\n';
+    }
+    std::ostringstream first;
+    first << std::scientific << std::setprecision(1);
+    for (std::size_t k = 0; k < std::min<std::size_t>(errors.size(), 5); ++k) first << (k ? ", " : "") << errors[k];
+    std::ostringstream final_error;
+    final_error << std::scientific << std::setprecision(1) << result.final_error;
+    const std::string steps = result.converged ? std::to_string(result.iterations)
+                                               : "no (" + std::string(failure_name(result.failure)) + " after " +
+                                                     std::to_string(result.iterations) + ")";
+    std::cout << "| " << law->info.name << " | " << law->info.equation << " | " << steps << " | " << final_error.str()
+              << " | " << order_text(estimate_convergence_order(errors)) << " | " << first.str() << " |\n";
+  }
+  return 0;
+}
+
+}  // namespace esm::cli

@@ -1,0 +1,58 @@
+// esm-experiment: the paper's experiments, headless and deterministic.
+#include <iomanip>
+#include <iostream>
+#include <span>
+#include <string_view>
+
+#include "commands.hpp"
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "Usage: esm-experiment COMMAND [FLAGS]   (esm-experiment COMMAND --help for its flags)\n\n"
+         "  toy          the 2-D example of Sec. V (Fig. 1)\n"
+         "  ibvs         one visual-servoing run from a start pose\n"
+         "  sweep        the advance/retreat study of Sec. VI (Figs. 2-5)\n"
+         "  convergence  steps to 1e-12 and order of convergence of each law at lambda = 1\n"
+         "  laws         the laws, with their equations in the paper\n";
+}
+
+int laws_command() {
+  std::cout << "| name | method | paper |\n|---|---|---|\n";
+  for (const esm::Law<6>& law : esm::laws<6>()) {
+    std::cout << "| `" << law.info.name << "` | " << law.info.method << " | " << law.info.equation << " |\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::span<const char* const> all(argv, static_cast<std::size_t>(argc));
+  if (argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string_view command = all[1];
+  const auto args = all.subspan(2);
+  try {
+    if (command == "-h" || command == "--help" || command == "help") {
+      usage(std::cout);
+      return 0;
+    }
+    if (command == "toy") return esm::cli::toy_command(args);
+    if (command == "ibvs") return esm::cli::ibvs_command(args);
+    if (command == "sweep") return esm::cli::sweep_command(args);
+    if (command == "convergence") return esm::cli::convergence_command(args);
+    if (command == "laws") return laws_command();
+    std::cerr << "esm-experiment: error: unknown command '" << command << "'\n";
+    usage(std::cerr);
+    return 2;
+  } catch (const esm::cli::UsageError& e) {
+    std::cerr << "esm-experiment " << command << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "esm-experiment " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
