@@ -41,6 +41,18 @@ void write_csv(const std::string& path, const DomainOptions& options, const std:
   }
 }
 
+void write_summary(const std::string& path, const DomainOptions& options, const std::vector<DomainRecord>& records) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "law,sweep,perturbation,runs,success_rate,wilson_low,wilson_high,median_iterations,median_path_ratio\n";
+  out << std::setprecision(6);
+  for (const LawSummary& s : summarise(records)) {
+    out << s.law->info.name << ',' << sweep_name(options.sweep) << ",\"" << describe(options.perturbation) << "\"," << s.runs
+        << ',' << s.success.rate << ',' << s.success.low << ',' << s.success.high << ',' << s.median_iterations << ','
+        << s.median_path_ratio << '\n';
+  }
+}
+
 void print_table(std::ostream& out, const DomainOptions& options, const std::vector<DomainRecord>& records) {
   out << "sweep " << sweep_name(options.sweep) << ", perturbation: " << describe(options.perturbation) << ", "
       << options.samples << " samples, seed " << options.seed << "\n";
@@ -58,7 +70,7 @@ void print_table(std::ostream& out, const DomainOptions& options, const std::vec
 
 int run_domain_command(int argc, const char* const* argv) {
   DomainOptions options;
-  std::string csv, sweep = "rz", laws, depth;
+  std::string csv, summary, sweep = "rz", laws, depth;
   FlagParser flags("esm-experiment domain",
                    "Monte Carlo convergence domain: every law from random starts, with optional noise, depth "
                    "and calibration errors. Prints the success rate with its 95 % Wilson interval, the median "
@@ -82,6 +94,7 @@ int run_domain_command(int argc, const char* const* argv) {
   flags.add("dt", "period of a step (s)", options.servo.period);
   flags.add("threads", "worker threads (0: one per core)", options.threads);
   flags.add("csv", "write one row per sample and law to FILE", csv);
+  flags.add("summary", "write the table above as CSV to FILE", summary);
   if (const auto exit = flags.parse(argc, argv)) return *exit;
 
   try {
@@ -114,13 +127,12 @@ int run_domain_command(int argc, const char* const* argv) {
             << " s" << std::defaultfloat << "            \n";
 
   print_table(std::cout, options, records);
-  if (!csv.empty()) {
-    try {
-      write_csv(csv, options, records);
-    } catch (const std::runtime_error& e) {
-      std::cerr << "esm-experiment domain: " << e.what() << "\n";
-      return 1;
-    }
+  try {
+    if (!csv.empty()) write_csv(csv, options, records);
+    if (!summary.empty()) write_summary(summary, options, records);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "esm-experiment domain: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

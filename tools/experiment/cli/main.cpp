@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "commands.hpp"
+#include "esm/domain_command.hpp"
 
 namespace {
 
@@ -14,6 +15,7 @@ void usage(std::ostream& out) {
          "  ibvs         one visual-servoing run from a start pose\n"
          "  sweep        the advance/retreat study of Sec. VI (Figs. 2-5)\n"
          "  convergence  steps to 1e-12 and order of convergence of each law at lambda = 1\n"
+         "  domain       Monte Carlo convergence domain of each law, with noise and calibration errors\n"
          "  laws         the laws, with their equations in the paper\n";
 }
 
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     if (command == "sweep") return esm::cli::sweep_command(args);
     if (command == "convergence") return esm::cli::convergence_command(args);
     if (command == "laws") return laws_command();
+    if (command == "domain") return esm::run_domain_command(argc - 1, argv + 1);
     std::cerr << "esm-experiment: error: unknown command '" << command << "'\n";
     usage(std::cerr);
     return 2;
