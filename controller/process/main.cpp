@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -45,6 +46,7 @@ struct ProcessConfig {
   double max_linear = 0.5, max_angular = 1.0;
   bool no_saturation = false;
   std::string desired_file;    // teach file; empty = from the scene and desired pose
+  std::string config_from_log; // an LCM log: run with its first CONTROLLER_CONFIG instead of the flags
   std::string scene = ESM_DEFAULT_SCENE;
   Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
   int min_points = 4, max_points = 64;
@@ -81,6 +83,8 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add_switch("no-saturation", "do not limit the twist", c.no_saturation);
   flags.add("desired-file", "desired features saved by 'tools/esm teach' (else from --scene and --desired-pose)",
             c.desired_file);
+  flags.add("config-from-log", "LCM log: use its first CONTROLLER_CONFIG (law, gains, desired features, ...)",
+            c.config_from_log);
   flags.add("scene", "scene file, for desired features from a pose", c.scene);
   flags.add_custom("desired-pose", "TX,TY,TZ,RX,RY,RZ", "desired T_world_camera: translation (m), rotation vector (rad)",
                    "0,0,-1,0,0,0", [&c](std::string_view v) {
@@ -114,8 +118,19 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   return std::nullopt;
 }
 
+ControllerConfig logged_config(const std::string& path) {
+  lcm::LogFile log(path, "r");
+  if (!log.good()) throw std::runtime_error("cannot read the LCM log '" + path + "'");
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    controller_config_t msg;
+    if (e->datalen >= 8 && msg.decode(e->data, 0, e->datalen) >= 0) return config_from_message(msg);
+  }
+  throw std::runtime_error("no CONTROLLER_CONFIG message in '" + path + "'");
+}
+
 // The one place where flags become the controller's configuration.
 ControllerConfig controller_config(const ProcessConfig& c) {
+  if (!c.config_from_log.empty()) return logged_config(c.config_from_log);
   ControllerConfig config;
   config.servo.law = find_law<6>(c.law);
   config.servo.gain.constant = c.gain;
@@ -222,6 +237,7 @@ int run(const ProcessConfig& pc) {
   const int status_every = std::max(1, static_cast<int>(std::lround(pc.rate / pc.status_rate)));
   const int config_every = std::max(1, static_cast<int>(std::lround(pc.rate)));
   LoopStatistics stats(1.0 / pc.rate, 2 * status_every);
+  if (!pc.config_from_log.empty()) std::cerr << "esm-controller: configuration from " << pc.config_from_log << "\n";
   std::cerr << "esm-controller: " << config.servo.law->info.name << ", " << config.desired.size()
             << " desired points, loop " << pc.rate << " Hz, stale after " << config.stale_after << " s, id "
             << controller_id << "\n";
@@ -282,8 +298,8 @@ int run(const ProcessConfig& pc) {
   }
   // A clean stop commands zero rather than leaving the last twist to the robot's watchdog.
   TickResult stop;
-  stop.status = TwistStatus::stale;
   stop.step = &core.last_step();
+  stop.status = stop.step->features_seq >= 0 ? TwistStatus::stale : TwistStatus::no_features;
   fill_twist_message(stop, realtime_us(), seq, twist);
   twist_out.publish(lcm, pc.twist_channel, twist);
   std::cerr << "esm-controller: stopped after " << seq << " ticks, " << schedule.missed() << " deadline misses, final "

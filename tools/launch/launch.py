@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""Starts a logged run of the system: lcm-logger, esm-sim, esm-vision, esm-controller, and esm-monitor
+for the summary. Stops them all cleanly (SIGINT, controller first so that its last twist is zero) on
+Ctrl-C, on convergence with --until-converged, or at the timeout. Prints the summary and the log's path.
+
+Scenario files (scenarios/*.conf) hold 'key: value' lines: scene, start, desired, law, gain, timeout,
+desired_file; flags override them.
+"""
+import argparse
+import datetime
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_URL = "udpm://239.255.76.67:7667?ttl=0"
+IMAGE_RECEIVE_BUFFER = 4 * 1024 * 1024
+
+
+def read_scenario(name):
+    path = Path(name)
+    if not path.exists():
+        path = Path(__file__).parent / "scenarios" / (name + ".conf")
+    if not path.exists():
+        known = sorted(p.stem for p in (Path(__file__).parent / "scenarios").glob("*.conf"))
+        sys.exit(f"launch: no scenario '{name}' (known: {', '.join(known)})")
+    values = {}
+    for number, line in enumerate(path.read_text().splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        key, sep, value = line.partition(":")
+        if not sep:
+            sys.exit(f"launch: {path}:{number}: expected 'key: value'")
+        values[key.strip()] = value.strip()
+    return values
+
+
+def with_receive_buffer(url):
+    if "recv_buf_size=" in url or not url.startswith("udpm://"):
+        return url
+    return url + ("&" if "?" in url else "?") + f"recv_buf_size={IMAGE_RECEIVE_BUFFER}"
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="tools/esm launch", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--scenario", default="default", help="a name in tools/launch/scenarios or a file")
+    p.add_argument("--law", help="control law (esm-controller --help lists them)")
+    p.add_argument("--start", help="initial camera pose TX,TY,TZ,RX,RY,RZ")
+    p.add_argument("--desired", help="goal camera pose TX,TY,TZ,RX,RY,RZ")
+    p.add_argument("--desired-file", help="desired features saved by 'tools/esm teach'")
+    p.add_argument("--gain", type=float, help="controller gain, 1/s")
+    p.add_argument("--until-converged", action="store_true", help="stop when the controller reports convergence")
+    p.add_argument("--timeout", type=float, help="seconds before stopping")
+    p.add_argument("--lcm-url", default=os.environ.get("LCM_DEFAULT_URL") or DEFAULT_URL)
+    p.add_argument("--log-dir", default=str(ROOT / "logs"), help="where the log goes (default logs/)")
+    p.add_argument("--log", help="the log file (default LOG_DIR/<time>.lcmlog)")
+    p.add_argument("--publish-images", action="store_true", help="log the camera images too (about 300 KB each)")
+    p.add_argument("--controller-rate", type=float, help="controller loop rate, Hz")
+    p.add_argument("--camera-rate", type=float, help="vision frame rate, Hz")
+    p.add_argument("--summary", help="also write the summary to this file")
+    p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
+                   help="build folder holding tools/esm-* (default ESM_BUILD_DIR or build/)")
+    p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
+    args = p.parse_args(argv)
+    scenario = read_scenario(args.scenario)
+    pick = lambda flag, key, default=None: flag if flag is not None else scenario.get(key, default)
+    args.law = pick(args.law, "law", "pmj")
+    args.start = pick(args.start, "start", "0,0,-1,0,0,0")
+    args.desired = pick(args.desired, "desired", "0,0,-1,0,0,0")
+    args.desired_file = pick(args.desired_file, "desired_file")
+    args.gain = float(pick(args.gain, "gain", 0.5))
+    args.timeout = float(pick(args.timeout, "timeout", 60))
+    scene = Path(scenario.get("scene", "scene/scenes/default.yaml"))
+    args.scene = str(scene if scene.is_absolute() else ROOT / scene)
+    return args
+
+
+class Run:
+    def __init__(self, args):
+        self.args = args
+        self.bin = Path(args.build) / "tools"
+        self.procs = []  # (name, Popen), in start order
+        stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+        self.log = Path(args.log) if args.log else Path(args.log_dir) / f"{stamp}.lcmlog"
+        self.log.parent.mkdir(parents=True, exist_ok=True)
+
+    def start(self, name, cmd):
+        exe = Path(cmd[0])
+        if not exe.is_absolute() and "/" in cmd[0]:
+            exe = Path.cwd() / exe
+        if "/" in cmd[0] and not exe.exists():
+            sys.exit(f"launch: {exe} is missing; build first (tools/esm build)")
+        err = open(self.log.with_suffix(f".{name}.err"), "w") if self.args.quiet else None
+        # Own session: a Ctrl-C reaches the launcher only, which stops the processes in order.
+        proc = subprocess.Popen(cmd, stderr=err, stdout=subprocess.DEVNULL if name != "monitor" else subprocess.PIPE,
+                                start_new_session=True, text=True)
+        self.procs.append((name, proc))
+        return proc
+
+    def stop(self):
+        # Controller first (its last twist is zero), logger last (it records everyone's last words).
+        order = ["monitor", "controller", "vision", "sim", "logger"]
+        for name in order:
+            for n, proc in self.procs:
+                if n == name and proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+                    try:
+                        proc.wait(timeout=3)
+                    except subprocess.TimeoutExpired:
+                        proc.kill()
+                        proc.wait()
+                    if name == "controller":
+                        time.sleep(0.1)  # let the logger catch the final twist
+
+    def run(self):
+        a = self.args
+        url = a.lcm_url
+        self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={with_receive_buffer(url)}", str(self.log)])
+        self.start("sim", [str(self.bin / "esm-sim"), "--lcm-url", url, "--scene", a.scene, "--start", a.start])
+        vision = [str(self.bin / "esm-vision"), "--lcm-url", url, "--scene", a.scene]
+        if a.publish_images:
+            vision.append("--publish-images")
+        if a.camera_rate:
+            vision += ["--rate", str(a.camera_rate)]
+        self.start("vision", vision)
+        controller = [str(self.bin / "esm-controller"), "--lcm-url", url, "--scene", a.scene, "--law", a.law,
+                      "--gain", str(a.gain)]
+        controller += ["--desired-file", a.desired_file] if a.desired_file else ["--desired-pose", a.desired]
+        if a.controller_rate:
+            controller += ["--rate", str(a.controller_rate)]
+        if a.camera_rate:
+            controller += ["--camera-rate", str(a.camera_rate)]
+        self.start("controller", controller)
+        monitor = [str(self.bin / "esm-monitor"), "--lcm-url", url, "--desired-pose", a.desired,
+                   "--timeout", str(a.timeout)]
+        if a.until_converged:
+            monitor.append("--until-converged")
+        mon = self.start("monitor", monitor)
+        summary = ""
+        try:
+            summary, _ = mon.communicate()
+            code = mon.returncode
+        except KeyboardInterrupt:
+            mon.send_signal(signal.SIGINT)
+            summary, _ = mon.communicate()
+            code = 130
+        finally:
+            crashed = [n for n, p in self.procs if n != "monitor" and p.poll() is not None]
+            self.stop()
+        print(summary, end="")
+        print(f"log: {self.log}")
+        if a.summary:
+            Path(a.summary).write_text(summary + f"log: {self.log}\n")
+        if crashed:
+            print(f"launch: stopped early: {', '.join(crashed)}", file=sys.stderr)
+            return 1
+        return code
+
+
+def main(argv):
+    return Run(parse_args(argv)).run()
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

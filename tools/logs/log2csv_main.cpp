@@ -1,0 +1,196 @@
+// esm-log2csv: each channel of an LCM log to DIR/<CHANNEL>.csv, one row per message (per point for
+// features), doubles with 17 significant digits so that nothing is lost. Types are recognised by
+// their hash; channels of other types are counted and skipped.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "esm/camera_pose_t.hpp"
+#include "esm/controller_config_t.hpp"
+#include "esm/controller_status_t.hpp"
+#include "esm/features_t.hpp"
+#include "esm/flag_parser.hpp"
+#include "esm/image_t.hpp"
+#include "esm/twist_t.hpp"
+#include "log_reader.hpp"
+
+namespace esm {
+namespace {
+
+// A CSV row builder: numbers at full precision, strings quoted.
+class Row {
+ public:
+  Row& operator<<(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return field(buf);
+  }
+  Row& operator<<(std::int64_t x) { return field(std::to_string(x)); }
+  Row& operator<<(int x) { return field(std::to_string(x)); }
+  Row& operator<<(const std::string& s) {
+    std::string quoted = "\"";
+    for (char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return field(quoted + "\"");
+  }
+  std::string str() const { return text_ + "\n"; }
+
+ private:
+  Row& field(const std::string& s) {
+    if (!text_.empty()) text_ += ',';
+    text_ += s;
+    return *this;
+  }
+  std::string text_;
+};
+
+class Exporter {
+ public:
+  Exporter(std::filesystem::path dir, std::string images_dir) : dir_(std::move(dir)), images_(std::move(images_dir)) {}
+
+  void add(const lcm::LogEvent& e) {
+    if (features_t m; decode_as(e, m)) return features(e, m);
+    if (twist_t m; decode_as(e, m)) return twist(e, m);
+    if (camera_pose_t m; decode_as(e, m)) return pose(e, m);
+    if (controller_status_t m; decode_as(e, m)) return status(e, m);
+    if (controller_config_t m; decode_as(e, m)) return config(e, m);
+    if (image_t m; decode_as(e, m)) return image(e, m);
+    ++skipped_[e.channel];
+  }
+
+  void report() const {
+    for (const auto& [channel, file] : files_) {
+      std::cerr << "esm-log2csv: " << channel << ": " << rows_.at(channel) << " rows -> " << (dir_ / (channel + ".csv")).string()
+                << "\n";
+    }
+    for (const auto& [channel, n] : skipped_) {
+      std::cerr << "esm-log2csv: " << channel << ": " << n << " messages of an unknown type, skipped\n";
+    }
+  }
+
+ private:
+  std::ofstream& out(const std::string& channel, const char* header) {
+    auto it = files_.find(channel);
+    if (it == files_.end()) {
+      auto file = std::make_unique<std::ofstream>(dir_ / (channel + ".csv"));
+      if (!*file) throw std::runtime_error("cannot write " + (dir_ / (channel + ".csv")).string());
+      *file << header << "\n";
+      it = files_.emplace(channel, std::move(file)).first;
+      rows_[channel] = 0;
+    }
+    return *it->second;
+  }
+  void write(const std::string& channel, const char* header, const Row& row) {
+    out(channel, header) << row.str();
+    ++rows_[channel];
+  }
+
+  void features(const lcm::LogEvent& e, const features_t& m) {
+    static const char* header = "log_utime,utime,seq,camera_id,n,i,tag_id,corner,u,v,x,y,z";
+    if (m.points.empty()) {
+      Row r;
+      r << e.timestamp << m.utime << m.seq << int(m.camera_id) << int(m.n) << -1 << -1 << -1;
+      for (int k = 0; k < 5; ++k) r << std::nan("");
+      write(e.channel, header, r);
+    }
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+      const feature_point_t& p = m.points[i];
+      Row r;
+      r << e.timestamp << m.utime << m.seq << int(m.camera_id) << int(m.n) << static_cast<int>(i) << int(p.tag_id)
+        << int(p.corner) << p.u << p.v << p.x << p.y << p.z;
+      write(e.channel, header, r);
+    }
+  }
+  void twist(const lcm::LogEvent& e, const twist_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << m.controller_id << m.features_seq << m.features_utime << m.v[0] << m.v[1]
+      << m.v[2] << m.omega[0] << m.omega[1] << m.omega[2] << m.law << int(m.status);
+    write(e.channel, "log_utime,utime,seq,controller_id,features_seq,features_utime,vx,vy,vz,wx,wy,wz,law,status", r);
+  }
+  void pose(const lcm::LogEvent& e, const camera_pose_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << m.position[0] << m.position[1] << m.position[2] << m.orientation[0]
+      << m.orientation[1] << m.orientation[2] << m.orientation[3] << m.v[0] << m.v[1] << m.v[2] << m.omega[0]
+      << m.omega[1] << m.omega[2] << int(m.watchdog);
+    write(e.channel, "log_utime,utime,seq,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,watchdog", r);
+  }
+  void status(const lcm::LogEvent& e, const controller_status_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.controller_id << int(m.state) << m.law << int(m.twist_status) << m.message
+      << m.features_seq << m.features_age << m.error_norm << m.error_px_max << m.error_px_rms << int(m.points_seen)
+      << int(m.points_used) << m.ticks << m.period_nominal << m.period_mean << m.period_min << m.period_max
+      << m.jitter_p99 << m.deadline_misses << m.step_time_mean << m.step_time_max;
+    write(e.channel,
+          "log_utime,utime,controller_id,state,law,twist_status,message,features_seq,features_age,error_norm,"
+          "error_px_max,error_px_rms,points_seen,points_used,ticks,period_nominal,period_mean,period_min,period_max,"
+          "jitter_p99,deadline_misses,step_time_mean,step_time_max",
+          r);
+  }
+  void config(const lcm::LogEvent& e, const controller_config_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.controller_id << m.law << m.gain << int(m.adaptive_gain) << m.gain_at_zero
+      << m.gain_at_infinity << m.gain_slope << int(m.saturate) << m.max_linear << m.max_angular << m.pinv_threshold
+      << m.damping << int(m.damping_matrix) << int(m.quasi_newton_start) << m.step_period << int(m.min_points)
+      << int(m.max_points) << m.stale_after << m.converged_px << int(m.converged_frames) << m.fx << m.fy << int(m.n);
+    write(e.channel,
+          "log_utime,utime,controller_id,law,gain,adaptive_gain,gain_at_zero,gain_at_infinity,gain_slope,saturate,"
+          "max_linear,max_angular,pinv_threshold,damping,damping_matrix,quasi_newton_start,step_period,min_points,"
+          "max_points,stale_after,converged_px,converged_frames,fx,fy,n",
+          r);
+    for (const feature_point_t& p : m.desired) {
+      Row d;
+      d << e.timestamp << m.controller_id << int(p.tag_id) << int(p.corner) << p.u << p.v << p.x << p.y << p.z;
+      write(e.channel + ".desired", "log_utime,controller_id,tag_id,corner,u,v,x,y,z", d);
+    }
+  }
+  void image(const lcm::LogEvent& e, const image_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << int(m.camera_id) << int(m.width) << int(m.height) << int(m.stride)
+      << int(m.pixel_format) << int(m.size);
+    write(e.channel, "log_utime,utime,seq,camera_id,width,height,stride,pixel_format,size", r);
+    if (images_.empty() || m.pixel_format != image_t::PIXEL_FORMAT_GRAY8) return;
+    const auto path = std::filesystem::path(images_) / (e.channel + "_" + std::to_string(m.seq) + ".pgm");
+    std::ofstream pgm(path, std::ios::binary);
+    pgm << "P5\n" << m.width << " " << m.height << "\n255\n";
+    for (int row = 0; row < m.height; ++row) {
+      pgm.write(reinterpret_cast<const char*>(m.data.data()) + static_cast<std::ptrdiff_t>(row) * m.stride, m.width);
+    }
+  }
+
+  std::filesystem::path dir_;
+  std::string images_;
+  std::map<std::string, std::unique_ptr<std::ofstream>> files_;
+  std::map<std::string, long> rows_, skipped_;
+};
+
+}  // namespace
+}  // namespace esm
+
+int main(int argc, char** argv) {
+  std::string log, dir, images;
+  esm::FlagParser flags("esm-log2csv", "Exports every channel of an LCM log to DIR/<CHANNEL>.csv.");
+  flags.add("log", "the LCM log to read (required)", log);
+  flags.add("out", "folder to write the CSV files into (required; made if missing)", dir);
+  flags.add("images", "also write GRAY8 images as PGM files into this folder", images);
+  if (auto code = flags.parse(argc, argv)) return *code;
+  if (log.empty() || dir.empty()) {
+    std::cerr << "esm-log2csv: --log and --out are required (see --help)\n";
+    return 2;
+  }
+  try {
+    std::filesystem::create_directories(dir);
+    if (!images.empty()) std::filesystem::create_directories(images);
+    esm::Exporter exporter(dir, images);
+    const long events = esm::for_each_event(log, [&](const lcm::LogEvent& e) { exporter.add(e); });
+    exporter.report();
+    std::cerr << "esm-log2csv: " << events << " events from " << log << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "esm-log2csv: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,149 @@
+// esm-monitor: watches a run live (CAMERA_POSE, CONTROLLER_STATUS) and prints its summary: converged
+// or not, time to converge, final pixel error, the largest motion along the desired optical axis
+// (|tz|, the paper's retreat/advance), and the camera's path length. With --until-converged it exits
+// as soon as the controller reports convergence, so a launcher can stop the run then.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "esm/camera_pose_t.hpp"
+#include "esm/controller_status_t.hpp"
+#include "esm/flag_parser.hpp"
+#include "esm/lcm_url.hpp"
+#include "esm/process_clock.hpp"
+#include "esm/se3.hpp"
+#include "esm/stop_signal.hpp"
+
+namespace esm {
+namespace {
+
+struct MonitorConfig {
+  std::string lcm_url = default_lcm_url();
+  Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
+  double timeout = 30.0;
+  bool until_converged = false;
+  std::string summary;  // file to write the summary to, as well as stdout
+  std::string pose_channel = "CAMERA_POSE", status_channel = "CONTROLLER_STATUS";
+};
+
+class Observer {
+ public:
+  explicit Observer(const Eigen::Isometry3d& T_world_desired) : T_desired_world_(T_world_desired.inverse()) {}
+
+  void on_pose(const lcm::ReceiveBuffer*, const std::string&, const camera_pose_t* m) {
+    const Eigen::Vector3d p(m->position[0], m->position[1], m->position[2]);
+    if (!p.allFinite()) return;
+    if (last_position_) path_length_ += (p - *last_position_).norm();
+    last_position_ = p;
+    const double tz = (T_desired_world_ * p).z();
+    max_abs_tz_ = std::max(max_abs_tz_, std::abs(tz));
+    max_retreat_ = std::max(max_retreat_, -tz);
+    max_advance_ = std::max(max_advance_, tz);
+    ++poses_;
+    last_pose_ = *m;
+  }
+
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* m) {
+    if (!servoing_since_ && m->state == controller_status_t::STATE_SERVOING) servoing_since_ = m->utime;
+    if (!converged_at_ && m->state == controller_status_t::STATE_CONVERGED) converged_at_ = m->utime;
+    last_status_ = *m;
+  }
+
+  bool converged() const { return converged_at_.has_value(); }
+
+  std::string summary() const {
+    std::ostringstream s;
+    s.precision(6);
+    s << "converged: " << (converged() ? "yes" : "no") << "\n";
+    if (converged() && servoing_since_) {
+      s << "time_to_converge_s: " << static_cast<double>(*converged_at_ - *servoing_since_) * 1e-6 << "\n";
+    }
+    if (last_status_) {
+      s << "law: " << last_status_->law << "\n"
+        << "final_state: " << state_name(last_status_->state) << "\n"
+        << "final_error_px: " << last_status_->error_px_max << "\n"
+        << "final_error_px_rms: " << last_status_->error_px_rms << "\n"
+        << "points_used: " << last_status_->points_used << "\n"
+        << "deadline_misses: " << last_status_->deadline_misses << "\n";
+    }
+    s << "max_abs_tz_m: " << max_abs_tz_ << "\n"
+      << "max_retreat_m: " << max_retreat_ << "\n"
+      << "max_advance_m: " << max_advance_ << "\n"
+      << "path_length_m: " << path_length_ << "\n"
+      << "poses: " << poses_ << "\n";
+    if (last_pose_) {
+      const camera_pose_t& p = *last_pose_;
+      s << "final_position_m: " << p.position[0] << " " << p.position[1] << " " << p.position[2] << "\n";
+    }
+    return s.str();
+  }
+
+ private:
+  static const char* state_name(int state) {
+    switch (state) {
+      case controller_status_t::STATE_WAITING: return "waiting";
+      case controller_status_t::STATE_SERVOING: return "servoing";
+      case controller_status_t::STATE_CONVERGED: return "converged";
+      case controller_status_t::STATE_STALE: return "stale";
+      case controller_status_t::STATE_FAULT: return "fault";
+    }
+    return "unknown";
+  }
+
+  Eigen::Isometry3d T_desired_world_;
+  std::optional<Eigen::Vector3d> last_position_;
+  double path_length_ = 0.0, max_abs_tz_ = 0.0, max_retreat_ = 0.0, max_advance_ = 0.0;
+  long poses_ = 0;
+  std::optional<camera_pose_t> last_pose_;
+  std::optional<controller_status_t> last_status_;
+  std::optional<std::int64_t> servoing_since_, converged_at_;
+};
+
+}  // namespace
+}  // namespace esm
+
+int main(int argc, char** argv) {
+  esm::MonitorConfig c;
+  esm::FlagParser flags("esm-monitor",
+                        "Watches CAMERA_POSE and CONTROLLER_STATUS and prints a run's summary at the end (timeout,\n"
+                        "SIGINT/SIGTERM, or convergence with --until-converged). Exit 0 if converged, 3 if not.");
+  flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
+  flags.add_custom("desired-pose", "TX,TY,TZ,RX,RY,RZ", "the goal T_world_camera, for tz", "0,0,-1,0,0,0",
+                   [&c](std::string_view v) {
+                     const auto a = esm::parse_array<6>(v);
+                     for (int i = 0; i < 6; ++i) c.desired_pose(i) = a[static_cast<std::size_t>(i)];
+                   });
+  flags.add("timeout", "seconds before giving up", c.timeout);
+  flags.add_switch("until-converged", "exit as soon as the controller reports convergence", c.until_converged);
+  flags.add("summary", "also write the summary to this file", c.summary);
+  flags.add("pose-channel", "", c.pose_channel);
+  flags.add("status-channel", "", c.status_channel);
+  if (auto code = flags.parse(argc, argv)) return *code;
+  if (!(c.timeout > 0.0)) {
+    std::cerr << "esm-monitor: --timeout must be positive\n";
+    return 2;
+  }
+  lcm::LCM lcm(c.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "esm-monitor: cannot open LCM at '" << c.lcm_url << "'\n";
+    return 1;
+  }
+  esm::Observer observer(esm::pose_from_vector(c.desired_pose));
+  lcm.subscribe(c.pose_channel, &esm::Observer::on_pose, &observer);
+  lcm.subscribe(c.status_channel, &esm::Observer::on_status, &observer);
+  esm::install_stop_handlers();
+  const std::int64_t end_ns = esm::monotonic_ns() + static_cast<std::int64_t>(c.timeout * 1e9);
+  while (!esm::stop_requested() && esm::monotonic_ns() < end_ns && !(c.until_converged && observer.converged())) {
+    lcm.handleTimeout(50);
+  }
+  const std::string summary = observer.summary();
+  std::cout << summary << std::flush;
+  if (!c.summary.empty()) std::ofstream(c.summary) << summary;
+  return observer.converged() ? 0 : 3;
+}

@@ -1,0 +1,270 @@
+// esm-vision: the camera. Gets frames from a source, detects AprilTags, publishes their corners on
+// FEATURES. Sources: render (the scene at the latest CAMERA_POSE, the image stamped with the pose's
+// utime), lcm (IMAGE messages, e.g. a log played back), files, video, camera.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "esm/camera_pose_t.hpp"
+#include "esm/flag_parser.hpp"
+#include "esm/image_files_source.hpp"
+#include "esm/lcm_url.hpp"
+#include "esm/process_clock.hpp"
+#include "esm/pushed_frame_source.hpp"
+#include "esm/renderer.hpp"
+#include "esm/stop_signal.hpp"
+#include "esm/video_capture_source.hpp"
+#include "esm/vision_pipeline.hpp"
+#include "features_publisher.hpp"
+
+namespace esm {
+namespace {
+
+struct VisionConfig {
+  std::string lcm_url = default_lcm_url();
+  std::string source = "render";  // render | lcm | files | video | camera
+  std::string scene = ESM_DEFAULT_SCENE;
+  std::string input;              // files: a file, folder or glob; video: a path; camera: an index
+  double rate = 30.0;             // Hz: camera rate for render, files and video; 0 = as fast as possible
+  int camera_id = 0;
+  bool publish_images = false;
+  double duration = 0.0;
+  std::string pose_channel = "CAMERA_POSE", image_channel = "IMAGE", features_channel = "FEATURES";
+  double quad_decimate = 1.0;
+  RenderOptions render;
+  bool quiet = false;
+};
+
+std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
+  FlagParser flags("esm-vision",
+                   "Camera process: frames -> AprilTag corners -> FEATURES. In render mode it draws the scene\n"
+                   "at the latest CAMERA_POSE at --rate and stamps the image with the pose's utime.");
+  flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL); image receivers get recv_buf_size added", c.lcm_url);
+  flags.add("source", "render, lcm (IMAGE messages), files, video or camera", c.source);
+  flags.add("scene", "scene file: the camera's calibration and the tags' sizes (and what to render)", c.scene);
+  flags.add("input", "files: a file, folder or glob; video: a path; camera: a device index", c.input);
+  flags.add("rate", "frames per second for render, files and video (0: as fast as possible)", c.rate);
+  flags.add("camera-id", "camera id written into the messages", c.camera_id);
+  flags.add_switch("publish-images", "also publish each image on IMAGE, so a log can replay vision", c.publish_images);
+  flags.add("duration", "seconds to run, 0 = until stopped or the source ends", c.duration);
+  flags.add("pose-channel", "input channel of the pose (render)", c.pose_channel);
+  flags.add("image-channel", "channel of the images (input for lcm, output for --publish-images)", c.image_channel);
+  flags.add("features-channel", "output channel", c.features_channel);
+  flags.add("quad-decimate", "AprilTag quad_decimate (2 is about 3x faster, less accurate)", c.quad_decimate);
+  flags.add("supersampling", "render: samples per pixel along each axis", c.render.supersampling);
+  flags.add("blur-sigma", "render: Gaussian blur, px", c.render.blur_sigma);
+  flags.add("noise-sigma", "render: additive Gaussian noise, grey levels", c.render.noise_sigma);
+  flags.add_switch("distort", "render: apply the scene camera's lens distortion", c.render.distort);
+  flags.add_switch("quiet", "do not report frames without features", c.quiet);
+  if (auto code = flags.parse(argc, argv)) return code;
+  std::optional<std::string> problem;
+  const std::vector<std::string> sources = {"render", "lcm", "files", "video", "camera"};
+  if (std::find(sources.begin(), sources.end(), c.source) == sources.end()) {
+    problem = "unknown --source '" + c.source + "': render, lcm, files, video or camera";
+  } else if (!(c.rate >= 0.0 && c.rate <= 1000.0)) {
+    problem = "--rate must be in [0, 1000]";
+  } else if (c.source == "render" && !(c.rate > 0.0)) {
+    problem = "--source render needs a positive --rate";
+  } else if ((c.source == "files" || c.source == "video" || c.source == "camera") && c.input.empty()) {
+    problem = "--source " + c.source + " needs --input";
+  } else if (!(c.duration >= 0.0)) {
+    problem = "--duration must be non-negative";
+  }
+  if (!problem) {
+    try {
+      validate(c.render);
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+  }
+  if (problem) {
+    std::cerr << "esm-vision: " << *problem << "\n";
+    return 2;
+  }
+  return std::nullopt;
+}
+
+struct LatestPose {
+  std::optional<Eigen::Isometry3d> T_world_camera;
+  std::int64_t utime = 0;
+  void on_pose(const lcm::ReceiveBuffer*, const std::string&, const camera_pose_t* m) {
+    const Eigen::Quaterniond q(m->orientation[0], m->orientation[1], m->orientation[2], m->orientation[3]);
+    const Eigen::Vector3d p(m->position[0], m->position[1], m->position[2]);
+    if (!p.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-6) {
+      std::cerr << "esm-vision: ignoring an invalid camera pose (seq " << m->seq << ")\n";
+      return;
+    }
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() = p;
+    T_world_camera = T;
+    utime = m->utime;
+  }
+};
+
+class Publisher {
+ public:
+  Publisher(lcm::LCM& lcm, const VisionConfig& c) : lcm_(lcm), c_(c) {}
+
+  // Processes one frame; seq is the image's number (kept from IMAGE messages, so a replay reproduces it).
+  void process(VisionPipeline& pipeline, const Frame& frame, std::int64_t seq) {
+    const FrameFeatures f = pipeline.process(frame);
+    if (c_.publish_images && !frame.grey.empty()) {
+      const image_t image = image_message(frame.grey, frame.utime, seq, c_.camera_id);
+      lcm_.publish(c_.image_channel, &image);
+    }
+    const features_t msg = features_message(f, seq, c_.camera_id);
+    lcm_.publish(c_.features_channel, &msg);
+    ++frames_;
+    const bool empty = f.corners.empty();
+    if (!c_.quiet && (empty != last_empty_ || !f.problem.empty())) {
+      std::cerr << "esm-vision: " << frame.name << ": "
+                << (f.problem.empty() ? std::to_string(f.corners.size()) + " corners" : f.problem) << "\n";
+    }
+    last_empty_ = empty;
+    if (empty) ++empty_;
+  }
+  long frames() const { return frames_; }
+  long empty() const { return empty_; }
+
+ private:
+  lcm::LCM& lcm_;
+  const VisionConfig& c_;
+  long frames_ = 0, empty_ = 0;
+  bool last_empty_ = false;
+};
+
+// Each IMAGE is processed as it arrives, keeping its seq, so that replaying a log reproduces its features.
+struct ImageInput {
+  VisionPipeline& pipeline;
+  Publisher& out;
+  long refused = 0;
+  void on_image(const lcm::ReceiveBuffer*, const std::string&, const image_t* m) {
+    RawFrame raw;
+    raw.utime = m->utime;
+    raw.width = m->width;
+    raw.height = m->height;
+    raw.stride = m->stride;
+    raw.name = "IMAGE #" + std::to_string(m->seq);
+    switch (m->pixel_format) {
+      case image_t::PIXEL_FORMAT_GRAY8: raw.format = PixelFormat::grey8; break;
+      case image_t::PIXEL_FORMAT_RGB8: raw.format = PixelFormat::rgb8; break;
+      case image_t::PIXEL_FORMAT_BGR8: raw.format = PixelFormat::bgr8; break;
+      default:
+        std::cerr << "esm-vision: image " << m->seq << " has unknown pixel format " << int(m->pixel_format) << "\n";
+        ++refused;
+        return;
+    }
+    if (m->size < 0 || static_cast<std::size_t>(m->size) != m->data.size()) {
+      std::cerr << "esm-vision: image " << m->seq << ": size disagrees with the bytes sent\n";
+      ++refused;
+      return;
+    }
+    raw.data = std::span<const std::uint8_t>(m->data.data(), m->data.size());
+    out.process(pipeline, frame_from_buffer(raw), m->seq);
+  }
+};
+
+bool out_of_time(const VisionConfig& c, std::int64_t start_ns) {
+  return stop_requested() || (c.duration > 0.0 && static_cast<double>(monotonic_ns() - start_ns) * 1e-9 >= c.duration);
+}
+
+int run_render(const VisionConfig& c, const Scene& scene, lcm::LCM& lcm, VisionPipeline& pipeline, Publisher& out) {
+  Renderer renderer(c.render);
+  LatestPose pose;
+  lcm.subscribe(c.pose_channel, &LatestPose::on_pose, &pose);
+  const std::int64_t start_ns = monotonic_ns();
+  PeriodicSchedule schedule(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
+  std::int64_t rendered_utime = -1, seq = 0, waiting_reported = 0;
+  while (!out_of_time(c, start_ns)) {
+    schedule.wait();
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    // A camera on a robot that does not report its pose produces no image we could stamp.
+    if (!pose.T_world_camera || pose.utime == rendered_utime) {
+      if (!pose.T_world_camera && monotonic_ns() - start_ns > (waiting_reported + 1) * 2'000'000'000LL) {
+        ++waiting_reported;
+        std::cerr << "esm-vision: waiting for " << c.pose_channel << "\n";
+      }
+      continue;
+    }
+    rendered_utime = pose.utime;
+    Frame frame = make_frame(renderer.render(scene, *pose.T_world_camera), pose.utime, "render #" + std::to_string(seq));
+    out.process(pipeline, frame, seq++);
+  }
+  std::cerr << "esm-vision: " << out.frames() << " frames rendered, " << out.empty() << " without features, "
+            << schedule.missed() << " camera periods missed\n";
+  return 0;
+}
+
+int run_lcm_images(const VisionConfig& c, lcm::LCM& lcm, VisionPipeline& pipeline, Publisher& out) {
+  ImageInput input{pipeline, out};
+  lcm.subscribe(c.image_channel, &ImageInput::on_image, &input);
+  const std::int64_t start_ns = monotonic_ns();
+  while (!out_of_time(c, start_ns)) lcm.handleTimeout(100);
+  std::cerr << "esm-vision: " << out.frames() << " images processed, " << input.refused << " refused\n";
+  return 0;
+}
+
+int run_source(const VisionConfig& c, ImageSource& source, VisionPipeline& pipeline, Publisher& out) {
+  const std::int64_t start_ns = monotonic_ns();
+  std::optional<PeriodicSchedule> schedule;
+  if (c.rate > 0.0) schedule.emplace(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
+  std::int64_t seq = 0;
+  while (!out_of_time(c, start_ns)) {
+    if (schedule) schedule->wait();
+    std::optional<Frame> frame = source.next();
+    if (!frame) break;
+    if (frame->utime == 0) frame->utime = realtime_us();
+    out.process(pipeline, *frame, seq++);
+  }
+  std::cerr << "esm-vision: " << out.frames() << " frames processed, " << out.empty() << " without features\n";
+  return 0;
+}
+
+int run(const VisionConfig& c) {
+  try {
+    const Scene scene = load_scene(c.scene);
+    AprilTagOptions options;
+    options.family = scene.tags.front().family;
+    options.quad_decimate = static_cast<float>(c.quad_decimate);
+    VisionPipeline pipeline(scene, options);
+    const std::string url = c.source == "lcm" ? with_receive_buffer(c.lcm_url, kImageReceiveBuffer) : c.lcm_url;
+    lcm::LCM lcm(url);
+    if (!lcm.good()) {
+      std::cerr << "esm-vision: cannot open LCM at '" << url << "'\n";
+      return 1;
+    }
+    install_stop_handlers();
+    Publisher out(lcm, c);
+    std::cerr << "esm-vision: source " << c.source << ", features on " << c.features_channel
+              << (c.publish_images ? ", images on " + c.image_channel : std::string()) << "\n";
+    if (c.source == "render") return run_render(c, scene, lcm, pipeline, out);
+    if (c.source == "lcm") return run_lcm_images(c, lcm, pipeline, out);
+    std::unique_ptr<ImageSource> source;
+    if (c.source == "files") source = std::make_unique<ImageFilesSource>(std::vector<std::string>{c.input});
+    if (c.source == "video") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::video_file(c.input));
+    if (c.source == "camera") {
+      source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::camera(std::stoi(c.input)));
+    }
+    return run_source(c, *source, pipeline, out);
+  } catch (const std::exception& e) {
+    std::cerr << "esm-vision: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+}  // namespace esm
+
+int main(int argc, char** argv) {
+  esm::VisionConfig config;
+  if (auto code = esm::parse(argc, argv, config)) return *code;
+  return esm::run(config);
+}
