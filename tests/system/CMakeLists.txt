@@ -10,3 +10,25 @@ esm_add_test(test_controller_allocation
   SOURCES controller_allocation_test.cpp
   LIBS esm_controller_loop
   LABELS unit)
+
+# End to end: the real processes over real LCM, each test on its own udpm port.
+add_executable(esm-log-tamper-config tamper_config.cpp)
+target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
+set_target_properties(esm-log-tamper-config PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(system_tests
+  default_scenario_test 7801
+  retreat_test 7802
+  watchdog_test 7803
+  stale_features_test 7804
+  verify_log_test 7805
+  vision_replay_test 7806)
+while(system_tests)
+  list(POP_FRONT system_tests name port)
+  add_test(NAME system.${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py --build ${CMAKE_BINARY_DIR} --port ${port})
+  # Four processes each: PROCESSORS 2 keeps `ctest -j2` from overloading a 2-core machine.
+  set_tests_properties(system.${name} PROPERTIES LABELS system TIMEOUT 90 PROCESSORS 2
+    ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endwhile()

@@ -1,0 +1,148 @@
+"""Shared pieces of the end-to-end tests: start the real processes on a test's own LCM port, stop
+them, and read their log back through esm-log2csv."""
+import csv
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+IMAGE_RECEIVE_BUFFER = 4 * 1024 * 1024
+DEFAULT_START = "0.1,0.05,-1.0,0,0,1.5707963267948966"
+DESIRED = "0,0,-1,0,0,0"
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message, flush=True)
+    if not condition:
+        raise Failure(message)
+
+
+class System:
+    """The processes of one test, all on udpm port `port` so that tests can run in parallel."""
+
+    def __init__(self, build, port, name):
+        self.tools = Path(build) / "tools"
+        self.url = f"udpm://239.255.76.67:{port}?ttl=0"
+        self.dir = Path(build) / "tests" / "system" / "runs" / name
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.log = self.dir / "run.lcmlog"
+        self.procs = {}
+
+    def start(self, name, args):
+        exe = args[0] if args[0].startswith("lcm-") else str(self.tools / args[0])
+        err = open(self.dir / f"{name}.err", "a")
+        self.procs[name] = subprocess.Popen([exe] + args[1:], stdout=subprocess.DEVNULL, stderr=err,
+                                            start_new_session=True)
+        return self.procs[name]
+
+    def logger(self, log=None):
+        url = self.url + f"&recv_buf_size={IMAGE_RECEIVE_BUFFER}"
+        return self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={url}", str(log or self.log)])
+
+    def sim(self, start=DEFAULT_START, extra=()):
+        return self.start("sim", ["esm-sim", "--lcm-url", self.url, "--start", start, *extra])
+
+    def vision(self, extra=()):
+        return self.start("vision", ["esm-vision", "--lcm-url", self.url, "--quiet", *extra])
+
+    def controller(self, law="pmj", gain=2.0, extra=()):
+        return self.start("controller", ["esm-controller", "--lcm-url", self.url, "--law", law, "--gain", str(gain),
+                                         "--desired-pose", DESIRED, *extra])
+
+    def kill(self, name, sig=signal.SIGKILL):
+        """Kills a process now; returns the wall-clock time of the kill in microseconds (the logs' clock)."""
+        proc = self.procs[name]
+        t = time.time_ns() // 1000
+        proc.send_signal(sig)
+        proc.wait(timeout=5)
+        return t
+
+    def stop(self, *names):
+        for name in names or ["controller", "vision", "sim", "logger"]:
+            proc = self.procs.get(name)
+            if proc is None or proc.poll() is not None:
+                continue
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=3)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+            if name == "controller":
+                time.sleep(0.1)
+
+    def monitor(self, timeout, until_converged=True):
+        args = [str(self.tools / "esm-monitor"), "--lcm-url", self.url, "--desired-pose", DESIRED,
+                "--timeout", str(timeout)]
+        if until_converged:
+            args.append("--until-converged")
+        out = subprocess.run(args, capture_output=True, text=True, timeout=timeout + 10).stdout
+        summary = {}
+        for line in out.splitlines():
+            key, _, value = line.partition(":")
+            summary[key.strip()] = value.strip()
+        print(out, end="", flush=True)
+        return summary
+
+    def verify_log(self, log=None):
+        out = subprocess.run([str(self.tools / "esm-verify-log"), "--log", str(log or self.log)],
+                             capture_output=True, text=True, timeout=60)
+        print(out.stderr, end="")
+        fields = out.stdout.split()
+        return dict(zip(fields[::2], map(int, fields[1::2])))
+
+    def channels(self, log=None):
+        """Every channel of the log as a list of dicts (numbers as floats, strings as they are)."""
+        out = Path(tempfile.mkdtemp(dir=self.dir))
+        subprocess.run([str(self.tools / "esm-log2csv"), "--log", str(log or self.log), "--out", str(out)],
+                       check=True, capture_output=True, timeout=60)
+        tables = {}
+        for path in out.glob("*.csv"):
+            with open(path) as f:
+                tables[path.stem] = [{k: number(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        return tables
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        for proc in self.procs.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def wait_for(predicate, timeout, step=0.05):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(step)
+    return False
+
+
+def main(test):
+    """Runs test(build, port) and turns its outcome into an exit code for ctest."""
+    import argparse
+    p = argparse.ArgumentParser()
+    p.add_argument("--build", required=True)
+    p.add_argument("--port", type=int, required=True)
+    a = p.parse_args()
+    try:
+        test(a.build, a.port)
+    except Failure:
+        sys.exit(1)
