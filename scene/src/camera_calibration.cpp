@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace esm {
@@ -25,6 +26,7 @@ void validate(const CameraCalibration& calibration) {
 }
 
 CameraCalibration load_camera_calibration(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("calibration '" + path + "': no such file");
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);

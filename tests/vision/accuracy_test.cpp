@@ -88,13 +88,14 @@ std::vector<ViewSample> sample_views(int count, unsigned seed) {
 TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
   const auto views = sample_views(60, 2004);
   Renderer renderer;
-  std::vector<double> corner_error_px, depth_error, distance, tilt, roll;
+  std::vector<double> corner_error_px, depth_error, reprojection_px, distance, tilt, roll;
   for (const ViewSample& v : views) {
     VisionPipeline pipeline(v.scene);
     const FrameFeatures f = pipeline.process(make_frame(renderer.render(v.scene, v.T_world_camera), 0, "render"));
     ASSERT_EQ(f.tags.size(), 1u) << "distance " << v.distance_m << " m, tilt " << v.tilt_rad << " rad, side "
                                  << v.scene.tags[0].side << " m";
     ASSERT_EQ(f.tags[0].id, v.scene.tags[0].id);
+    reprojection_px.push_back(f.tags[0].reprojection_error_px);
     const SceneFeatures truth = features_seen_from(v.scene, v.T_world_camera);
     ASSERT_EQ(f.corners.size(), truth.keys.size());
     for (std::size_t i = 0; i < truth.keys.size(); ++i) {
@@ -115,9 +116,13 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
               *std::min_element(roll.begin(), roll.end()), max_of(roll));
   std::printf("corner error: median %.3f px, max %.3f px; depth error: median %.3f %%, max %.3f %%\n",
               median(corner_error_px), max_of(corner_error_px), 100 * median(depth_error), 100 * max_of(depth_error));
+  std::printf("reprojection error (RMS per tag): median %.3f px, max %.3f px\n", median(reprojection_px),
+              max_of(reprojection_px));
   EXPECT_LE(median(corner_error_px), 0.25);
   EXPECT_LE(max_of(corner_error_px), 1.0);
   EXPECT_LE(median(depth_error), 0.01);
+  // The pose fits the detected corners as well as they fit the truth.
+  EXPECT_LE(max_of(reprojection_px), 0.5);
 }
 
 }  // namespace

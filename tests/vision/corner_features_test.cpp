@@ -5,6 +5,8 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include <cmath>
+
 #include "esm/corner_features.hpp"
 
 namespace esm {
@@ -67,6 +69,20 @@ TEST(CornerFeatures, ReprojectionErrorGrowsWithCornerNoise) {
   const FrameFeatures f = corner_features({d}, sizes, camera);
   ASSERT_EQ(f.tags.size(), 1u);
   EXPECT_GT(f.tags[0].reprojection_error_px, 0.3);
+}
+
+TEST(CornerFeatures, PoseFitsNoisyCornersOfAFrontoParallelTagAsWellAsTheyFitTheTruth) {
+  CameraCalibration camera;
+  const double side = 0.2;
+  TagSizes sizes;
+  sizes.any_id_side = side;
+  TagDetection d = exact_detection(0, side, tag_pose(0, 0, 0.5, {0, 0, 0}), camera);
+  const Eigen::Vector2d noise[4] = {{0.1, -0.1}, {-0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}};
+  for (int k = 0; k < 4; ++k) d.corners_px[k] += noise[k];
+  const FrameFeatures f = corner_features({d}, sizes, camera);
+  ASSERT_EQ(f.tags.size(), 1u);
+  EXPECT_LE(f.tags[0].reprojection_error_px, std::sqrt(0.1 * 0.1 + 0.1 * 0.1));
+  EXPECT_NEAR(f.tags[0].T_camera_tag.translation().z(), 0.5, 0.005);
 }
 
 TEST(CornerFeatures, PointFeaturesFollowTheRequestedKeysAndNeedAllOfThem) {

@@ -1,0 +1,9 @@
+# esm-bench-vision: per-frame cost at 640x480 of the render, of raw AprilTag detection and of the
+# whole vision pipeline, on the same frames.
+find_package(benchmark REQUIRED)
+find_package(apriltag REQUIRED)
+
+add_executable(esm-bench-vision bench_vision.cpp)
+target_link_libraries(esm-bench-vision PRIVATE esm_render esm_vision esm_scene apriltag::apriltag
+  benchmark::benchmark_main esm_warnings)
+target_compile_definitions(esm-bench-vision PRIVATE ESM_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scene/scenes/default.yaml")

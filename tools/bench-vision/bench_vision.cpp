@@ -1,0 +1,114 @@
+// The vision pipeline's budget: it should cost at most 1.15x raw apriltag_detector_detect on the same
+// frames, i.e. features, undistortion and pose must be cheap next to detection.
+// The argument of BM_Render is the supersampling; of the others, quad_decimate.
+
+#include <benchmark/benchmark.h>
+
+#include <apriltag/apriltag.h>
+#include <apriltag/tag36h11.h>
+
+#include <memory>
+#include <vector>
+
+#include "esm/renderer.hpp"
+#include "esm/scene.hpp"
+#include "esm/vision_pipeline.hpp"
+
+namespace {
+
+const esm::Scene& scene() {
+  static const esm::Scene s = esm::load_scene(ESM_DEFAULT_SCENE);
+  return s;
+}
+
+// Camera poses a servoing run meets: 0.6-1.5 m, tilted and rolled.
+std::vector<Eigen::Isometry3d> poses() {
+  std::vector<Eigen::Isometry3d> out;
+  for (int i = 0; i < 8; ++i) {
+    esm::Vector6d v;
+    v << 0.02 * (i % 3 - 1), 0.015 * (i % 2), -(0.6 + 0.12 * i), 0.04 * (i % 4) - 0.06, 0.05 * (i % 3) - 0.05, 0.4 * i;
+    out.push_back(esm::pose_from_vector(v));
+  }
+  return out;
+}
+
+const std::vector<cv::Mat>& frames() {
+  static const std::vector<cv::Mat> images = [] {
+    esm::Renderer renderer;
+    std::vector<cv::Mat> out;
+    for (const auto& T : poses()) out.push_back(renderer.render(scene(), T));
+    return out;
+  }();
+  return images;
+}
+
+esm::AprilTagOptions options(const benchmark::State& state) {
+  esm::AprilTagOptions o;
+  o.quad_decimate = static_cast<float>(state.range(0));
+  return o;
+}
+
+void BM_Render(benchmark::State& state) {
+  esm::RenderOptions o;
+  o.supersampling = static_cast<int>(state.range(0));
+  esm::Renderer renderer(o);
+  const auto T = poses();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    cv::Mat image = renderer.render(scene(), T[i++ % T.size()]);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+
+void BM_RawDetect(benchmark::State& state) {
+  const esm::AprilTagOptions o = options(state);
+  std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> family(tag36h11_create(), tag36h11_destroy);
+  std::unique_ptr<apriltag_detector_t, void (*)(apriltag_detector_t*)> detector(apriltag_detector_create(),
+                                                                                apriltag_detector_destroy);
+  apriltag_detector_add_family_bits(detector.get(), family.get(), o.max_hamming);
+  detector->quad_decimate = o.quad_decimate;
+  detector->quad_sigma = o.quad_sigma;
+  detector->refine_edges = o.refine_edges;
+  detector->decode_sharpening = o.decode_sharpening;
+  detector->nthreads = o.nthreads;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = frames()[i++ % frames().size()];
+    image_u8_t image{f.cols, f.rows, static_cast<std::int32_t>(f.step[0]), f.data};
+    zarray_t* found = apriltag_detector_detect(detector.get(), &image);
+    benchmark::DoNotOptimize(found);
+    apriltag_detections_destroy(found);
+  }
+}
+
+void BM_Pipeline(benchmark::State& state) {
+  esm::VisionPipeline pipeline(scene(), options(state));
+  std::vector<esm::Frame> input;
+  for (const cv::Mat& f : frames()) input.push_back(esm::make_frame(f, 0, "bench"));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    esm::FrameFeatures features = pipeline.process(input[i++ % input.size()]);
+    if (features.corners.size() != 4) state.SkipWithError("the tag was not found");
+    benchmark::DoNotOptimize(features.corners.data());
+  }
+}
+
+// What the pipeline adds to detection: undistortion, pose, depth, bookkeeping.
+void BM_FeaturesOnly(benchmark::State& state) {
+  esm::AprilTagDetector detector(options(state));
+  std::vector<std::vector<esm::TagDetection>> detections;
+  for (const cv::Mat& f : frames()) detections.push_back(detector.detect(f));
+  const esm::TagSizes sizes = esm::tag_sizes(scene(), "tag36h11");
+  std::size_t i = 0;
+  for (auto _ : state) {
+    esm::FrameFeatures features = esm::corner_features(detections[i++ % detections.size()], sizes, scene().camera);
+    benchmark::DoNotOptimize(features.corners.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Render)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RawDetect)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FeaturesOnly)->Arg(1)->Unit(benchmark::kMicrosecond);
