@@ -22,10 +22,11 @@ constexpr Command kCommand{"sweep",
                            "law. Also writes the cost over the (tz, rz) plane for the isolines of Figs. 2-5.",
                            kFlags};
 
-// The (tz, rz) window of the isolines: tz from a metre behind to just before the target plane.
+// The (tz, rz) window of the isolines: tz from 1.5 m behind to just before the target plane, and both
+// turns, since a run from rz = pi may come back through -pi.
 void write_cost_grid(const std::filesystem::path& path, const Eigen::Matrix3Xd& target) {
   const Eigen::VectorXd tz = Eigen::VectorXd::LinSpaced(151, -1.5, 0.9);
-  const Eigen::VectorXd rz = Eigen::VectorXd::LinSpaced(151, -0.4, std::numbers::pi + 0.4);
+  const Eigen::VectorXd rz = Eigen::VectorXd::LinSpaced(181, -std::numbers::pi - 0.3, std::numbers::pi + 0.3);
   const Eigen::MatrixXd cost = cost_over_tz_rz(target, tz, rz);
   std::ofstream out = open_output(path);
   out << "tz,rz,cost\n";
