@@ -145,9 +145,14 @@ DomainRecord run_one(const DomainOptions& options, const Law<6>* law, long sampl
   const Eigen::Isometry3d travel = start.pose.inverse() * result.final_pose;
   const double geodesic = (result.final_pose.translation() - start.pose.translation()).norm() +
                           reach * Eigen::AngleAxisd(travel.linear()).angle();
-  record.path_ratio = result.converged && geodesic > 0.0
-                          ? (result.path_length + reach * result.rotation_path) / geodesic
-                          : kNaN;
+  const double path = result.path_length + reach * result.rotation_path;
+  if (!result.converged) {
+    record.path_ratio = kNaN;
+  } else if (result.iterations == 0) {
+    record.path_ratio = 1.0;  // it started within the tolerance and never moved: trivially on its geodesic
+  } else {
+    record.path_ratio = geodesic > 0.0 ? path / geodesic : std::numeric_limits<double>::infinity();
+  }
   return record;
 }
 

@@ -97,7 +97,7 @@ struct DomainRecord {
   bool converged = false;
   RunFailure failure = RunFailure::none;
   int iterations = 0;
-  double path_ratio = 0.0;  // NaN unless converged
+  double path_ratio = 0.0;  // NaN unless converged; 1 for a run that started within the tolerance
   double max_abs_tz = 0.0;
 };
 
