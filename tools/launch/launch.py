@@ -4,7 +4,7 @@ for the summary. Stops them all cleanly (SIGINT, controller first so that its la
 Ctrl-C, on convergence with --until-converged, or at the timeout. Prints the summary and the log's path.
 
 Scenario files (scenarios/*.conf) hold 'key: value' lines: scene, start, desired, law, gain, timeout,
-desired_file; flags override them.
+desired_file; flags override them. teach.py and replay.py reuse the process handling below.
 """
 import argparse
 import datetime
@@ -87,6 +87,7 @@ class Run:
         self.procs = []  # (name, Popen), in start order
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         self.log = Path(args.log) if args.log else Path(args.log_dir) / f"{stamp}.lcmlog"
+        self.stamp = stamp
         self.log.parent.mkdir(parents=True, exist_ok=True)
 
     def start(self, name, cmd):
@@ -104,7 +105,7 @@ class Run:
 
     def stop(self):
         # Controller first (its last twist is zero), logger last (it records everyone's last words).
-        order = ["monitor", "controller", "vision", "sim", "logger"]
+        order = ["monitor", "teach", "player", "controller", "vision", "sim", "logger"]
         for name in order:
             for n, proc in self.procs:
                 if n == name and proc.poll() is None:
