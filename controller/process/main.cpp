@@ -165,16 +165,19 @@ class FeatureInput {
 };
 
 void go_realtime(int priority) {
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+  if (!locked) {
     std::cerr << "esm-controller: warning: mlockall failed (" << std::strerror(errno)
               << "); pages may be swapped out under memory pressure\n";
   }
   sched_param param{};
   param.sched_priority = priority;
-  if (const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); err != 0) {
+  const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  if (err != 0) {
     std::cerr << "esm-controller: warning: SCHED_FIFO refused (" << std::strerror(err)
               << "); the loop runs at normal priority (needs CAP_SYS_NICE or an rtprio limit)\n";
   }
+  if (locked && err == 0) std::cerr << "esm-controller: loop at SCHED_FIFO priority " << priority << ", memory locked\n";
 }
 
 // A publisher that encodes into a buffer made once, so publishing allocates nothing.
@@ -232,6 +235,7 @@ int run(const ProcessConfig& pc) {
   status.message.reserve(128);
   status.period_nominal = 1.0 / pc.rate;
   Encoder<controller_status_t> status_out(status.getEncodedSize() + 128);
+  Encoder<controller_config_t> config_out(config_msg.getEncodedSize());
 
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / pc.rate));
   const int status_every = std::max(1, static_cast<int>(std::lround(pc.rate / pc.status_rate)));
@@ -241,7 +245,7 @@ int run(const ProcessConfig& pc) {
   std::cerr << "esm-controller: " << config.servo.law->info.name << ", " << config.desired.size()
             << " desired points, loop " << pc.rate << " Hz, stale after " << config.stale_after << " s, id "
             << controller_id << "\n";
-  lcm.publish(pc.config_channel, &config_msg);
+  config_out.publish(lcm, pc.config_channel, config_msg);
 
   const std::int64_t start_ns = monotonic_ns();
   PeriodicSchedule schedule(period_ns, start_ns);
@@ -290,7 +294,7 @@ int run(const ProcessConfig& pc) {
       status.step_time_max = s.step_time_max;
       status_out.publish(lcm, pc.status_channel, status);
     }
-    if (seq % config_every == 0 && seq > 0) lcm.publish(pc.config_channel, &config_msg);
+    if (seq % config_every == 0 && seq > 0) config_out.publish(lcm, pc.config_channel, config_msg);
     const std::int64_t done_ns = monotonic_ns();
     if (seq > 0) stats.record(static_cast<double>(wake_ns - last_wake_ns) * 1e-9, static_cast<double>(done_ns - wake_ns) * 1e-9);
     last_wake_ns = wake_ns;

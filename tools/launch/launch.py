@@ -62,6 +62,7 @@ def parse_args(argv):
     p.add_argument("--publish-images", action="store_true", help="log the camera images too (about 300 KB each)")
     p.add_argument("--controller-rate", type=float, help="controller loop rate, Hz")
     p.add_argument("--camera-rate", type=float, help="vision frame rate, Hz")
+    p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
     p.add_argument("--summary", help="also write the summary to this file")
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
                    help="build folder holding tools/esm-* (default ESM_BUILD_DIR or build/)")
@@ -136,6 +137,8 @@ class Run:
             controller += ["--rate", str(a.controller_rate)]
         if a.camera_rate:
             controller += ["--camera-rate", str(a.camera_rate)]
+        if a.realtime:
+            controller.append("--realtime")
         self.start("controller", controller)
         monitor = [str(self.bin / "esm-monitor"), "--lcm-url", url, "--desired-pose", a.desired,
                    "--timeout", str(a.timeout)]
