@@ -72,7 +72,7 @@ TEST(ImageSources, MissingVideoOrCameraIsReportedOnceThenTheStreamEnds) {
   VideoCaptureSource video = VideoCaptureSource::video_file("/nonexistent/clip.avi");
   const auto first = video.next();
   ASSERT_TRUE(first);
-  EXPECT_NE(first->problem.find("cannot open video"), std::string::npos) << first->problem;
+  EXPECT_NE(first->problem.find("no such file"), std::string::npos) << first->problem;
   EXPECT_FALSE(video.next());
   VideoCaptureSource camera = VideoCaptureSource::camera(97);
   const auto c = camera.next();

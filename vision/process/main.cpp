@@ -2,6 +2,7 @@
 // FEATURES. Sources: render (the scene at the latest CAMERA_POSE, the image stamped with the pose's
 // utime), lcm (IMAGE messages, e.g. a log played back), files, video, camera.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -216,15 +217,20 @@ int run_source(const VisionConfig& c, ImageSource& source, VisionPipeline& pipel
   const std::int64_t start_ns = monotonic_ns();
   std::optional<PeriodicSchedule> schedule;
   if (c.rate > 0.0) schedule.emplace(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
-  std::int64_t seq = 0;
+  std::int64_t seq = 0, readable = 0;
   while (!out_of_time(c, start_ns)) {
     if (schedule) schedule->wait();
     std::optional<Frame> frame = source.next();
     if (!frame) break;
     if (frame->utime == 0) frame->utime = realtime_us();
+    readable += frame->grey.empty() ? 0 : 1;
     out.process(pipeline, *frame, seq++);
   }
   std::cerr << "esm-vision: " << out.frames() << " frames processed, " << out.empty() << " without features\n";
+  if (readable == 0) {
+    std::cerr << "esm-vision: no image could be read from " << c.source << " '" << c.input << "'\n";
+    return 1;
+  }
   return 0;
 }
 
@@ -251,7 +257,14 @@ int run(const VisionConfig& c) {
     if (c.source == "files") source = std::make_unique<ImageFilesSource>(std::vector<std::string>{c.input});
     if (c.source == "video") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::video_file(c.input));
     if (c.source == "camera") {
-      source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::camera(std::stoi(c.input)));
+      int index = -1;
+      const auto [end, ec] = std::from_chars(c.input.data(), c.input.data() + c.input.size(), index);
+      if (ec != std::errc() || end != c.input.data() + c.input.size() || index < 0) {
+        std::cerr << "esm-vision: --input for --source camera must be a device index (0, 1, ...), not '" << c.input
+                  << "'\n";
+        return 2;
+      }
+      source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::camera(index));
     }
     return run_source(c, *source, pipeline, out);
   } catch (const std::exception& e) {

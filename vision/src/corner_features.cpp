@@ -3,6 +3,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,6 +37,30 @@ std::vector<cv::Point3d> object_points(double side) {
   std::vector<cv::Point3d> points;
   for (const Eigen::Vector3d& p : tag_corners(side)) points.emplace_back(p.x(), p.y(), p.z());
   return points;
+}
+
+// Gauss-Newton on the reprojection error in normalised coordinates. The Jacobian of the features with
+// respect to a camera displacement xi is the interaction matrix L (point_features.hpp): s(xi) = s + L xi,
+// so each step moves the camera by the least-squares xi and the tag by its inverse. IPPE fits the
+// homography, not the reprojection error: on a fronto-parallel tag 0.5 m away with 0.1 px corner noise
+// it left 0.9 px RMS, which these steps bring below the noise. cv::solvePnPRefineLM does the same at
+// about 10 us per iteration for 4 points, as much as the rest of the features together.
+Eigen::Isometry3d refine_pose(Eigen::Isometry3d T_camera_tag, const std::vector<cv::Point3d>& object,
+                              const std::vector<cv::Point2d>& measured) {
+  constexpr int kSteps = 3;
+  for (int step = 0; step < kSteps; ++step) {
+    Eigen::Matrix<double, 8, 6> L;
+    Eigen::Matrix<double, 8, 1> e;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = T_camera_tag * Eigen::Vector3d(object[k].x, object[k].y, object[k].z);
+      const double x = p.x() / p.z(), y = p.y() / p.z();
+      L.middleRows<2>(2 * k) = point_interaction_matrix(x, y, p.z());
+      e.segment<2>(2 * k) << measured[k].x - x, measured[k].y - y;
+    }
+    const Twist xi = (L.transpose() * L).ldlt().solve(L.transpose() * e);
+    T_camera_tag = exp_se3(xi).inverse() * T_camera_tag;
+  }
+  return T_camera_tag;
 }
 
 }  // namespace
@@ -76,11 +102,6 @@ FrameFeatures corner_features(const std::vector<TagDetection>& detections, const
     const std::vector<cv::Point2d> image(normalised.begin() + 4 * t, normalised.begin() + 4 * t + 4);
     cv::Vec3d rvec, tvec;
     cv::solvePnP(object, image, cv::Matx33d::eye(), cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE);
-    // IPPE fits the homography, not the reprojection error: on a fronto-parallel tag 0.5 m away it
-    // left 1.0 px RMS, which Levenberg-Marquardt from there brings to 0.09 px.
-    cv::solvePnPRefineLM(object, image, cv::Matx33d::eye(), cv::noArray(), rvec, tvec);
-    std::vector<cv::Point2d> reprojected;
-    cv::projectPoints(object, rvec, tvec, K, camera.distortion, reprojected);
     cv::Matx33d R;
     cv::Rodrigues(rvec, R);
 
@@ -95,6 +116,13 @@ FrameFeatures corner_features(const std::vector<TagDetection>& detections, const
     }
     tag.T_camera_tag.linear() = R_eigen;
     tag.T_camera_tag.translation() = Eigen::Vector3d(tvec[0], tvec[1], tvec[2]);
+    tag.T_camera_tag = refine_pose(tag.T_camera_tag, object, image);
+    const Eigen::AngleAxisd refined(tag.T_camera_tag.rotation());
+    const Eigen::Vector3d r = refined.angle() * refined.axis();
+    const Eigen::Vector3d position = tag.T_camera_tag.translation();
+    std::vector<cv::Point2d> reprojected;
+    cv::projectPoints(object, cv::Vec3d(r.x(), r.y(), r.z()), cv::Vec3d(position.x(), position.y(), position.z()), K,
+                      camera.distortion, reprojected);
     double squared = 0.0;
     for (int k = 0; k < 4; ++k) {
       const cv::Point2d e = reprojected[k] - pixels[4 * t + k];

@@ -3,6 +3,7 @@
 #include <opencv2/videoio.hpp>
 
 #include <chrono>
+#include <filesystem>
 
 namespace esm {
 
@@ -12,6 +13,11 @@ VideoCaptureSource::VideoCaptureSource(std::string name, bool live, int max_fail
 
 VideoCaptureSource VideoCaptureSource::video_file(const std::string& path) {
   VideoCaptureSource source("video '" + path + "'", false, 1);
+  // Checked here: OpenCV's backends would each log their own failure to stderr.
+  if (!std::filesystem::exists(path)) {
+    source.missing_ = true;
+    return source;
+  }
   try {
     source.capture_->open(path);
   } catch (const cv::Exception&) {
@@ -38,7 +44,7 @@ std::optional<Frame> VideoCaptureSource::next() {
   if (!capture_->isOpened()) {
     if (open_reported_) return std::nullopt;
     open_reported_ = true;
-    return failed_frame(0, name_, "cannot open " + name_);
+    return failed_frame(0, name_, missing_ ? name_ + ": no such file" : "cannot open " + name_);
   }
   const std::string name = name_ + " #" + std::to_string(frame_index_);
   cv::Mat image;

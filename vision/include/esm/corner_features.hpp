@@ -62,7 +62,7 @@ struct FrameFeatures {
 };
 
 // The features of these detections. Pose: cv::solvePnP with SOLVEPNP_IPPE_SQUARE on the undistorted
-// corners, refined by cv::solvePnPRefineLM. An id detected twice is dropped altogether, since which
+// corners, refined by Gauss-Newton on the reprojection error. An id detected twice is dropped altogether, since which
 // one is the tag is unknowable.
 FrameFeatures corner_features(const std::vector<TagDetection>& detections, const TagSizes& sizes,
                               const CameraCalibration& camera);

@@ -36,6 +36,7 @@ class VideoCaptureSource : public ImageSource {
   int failures_ = 0;
   long frame_index_ = 0;
   bool open_reported_ = false;
+  bool missing_ = false;
 };
 
 }  // namespace esm
