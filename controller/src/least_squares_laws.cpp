@@ -5,6 +5,7 @@
 #include <array>
 
 #include "esm/pseudo_inverse.hpp"
+#include "esm/se3.hpp"
 
 namespace esm {
 namespace {
@@ -172,6 +173,17 @@ LawStatus lm_current(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonM
 
 enum class SecantUpdate { bfgs, dfp };
 
+// The camera's twists, and so the gradient and A, are written in the current camera frame, which
+// the last step moved: without this, the rotation between two frames enters y = g_{k+1} - g_k at the
+// same order in dt as the curvature it should measure. The step s = x_{k+1} - x_k moved frame k to
+// frame k+1 by T = exp(s); covectors and forms on twists follow with Ad_T^T (se3.hpp), and s itself
+// reads the same in both frames.
+inline void carry_into_new_frame(QuasiNewtonMemory<6>& m) {
+  const Matrix6d Ad = adjoint(exp_se3(m.last_step));
+  m.last_gradient = Ad.transpose() * m.last_gradient;
+  m.hessian = Ad.transpose() * m.hessian * Ad;
+}
+
 // Quasi-Newton on f1 (Sec. III-C.3): the gradient is J2^T Delta s, and A_k, the Hessian estimate,
 // is updated from the secant pair s = x_{k+1} - x_k (the step the caller applied),
 // y = g_{k+1} - g_k. A pair without curvature (y^T s <= 0) would break positive definiteness and
@@ -189,6 +201,7 @@ LawStatus quasi_newton(SecantUpdate update, const LawInputs<Dim>& in, const LawO
     }
     m.started = true;
   } else if (m.has_step) {
+    if constexpr (Dim == 6) carry_into_new_frame(m);
     const Vec<Dim> y = g - m.last_gradient;
     const Vec<Dim>& s = m.last_step;
     const double ys = y.dot(s);

@@ -67,6 +67,15 @@ Twist log_se3(const Eigen::Isometry3d& T) {
   return xi;
 }
 
+Matrix6d adjoint(const Eigen::Isometry3d& T) {
+  const Eigen::Matrix3d R = T.rotation();
+  Matrix6d Ad = Matrix6d::Zero();
+  Ad.topLeftCorner<3, 3>() = R;
+  Ad.topRightCorner<3, 3>() = skew(T.translation()) * R;
+  Ad.bottomRightCorner<3, 3>() = R;
+  return Ad;
+}
+
 Eigen::Isometry3d integrate_twist(const Eigen::Isometry3d& T, const Twist& xi, double dt) {
   return T * exp_se3(xi * dt);
 }

@@ -124,7 +124,8 @@ TEST(Laws, TransposeAndDampedLawsFollowTheirEquations) {
 }
 
 // A0 = J^T J makes the first quasi-Newton step a Gauss-Newton step; after each update the estimate
-// satisfies the secant equation A s = y on the pair it was given.
+// satisfies the secant equation A s = y, with the old gradient carried into the frame the camera
+// moved to: y = g1 - Ad^T g0, Ad the adjoint of the step exp(s).
 TEST(Laws, QuasiNewtonStartsAsGaussNewtonAndSatisfiesTheSecantEquation) {
   for (const char* name : {"bfgs", "dfp"}) {
     const Law<6>* law = find_law<6>(name);
@@ -141,7 +142,7 @@ TEST(Laws, QuasiNewtonStartsAsGaussNewtonAndSatisfiesTheSecantEquation) {
     const Vector6d s = state.memory.last_step;
     current = seen_from(pose(0.05, 0.02, -0.04, 0.05, 0.02, 0.2) * exp_se3(s));
     servo_step(config, current, desired, state);
-    const Vector6d y = state.memory.last_gradient - g0;
+    const Vector6d y = state.memory.last_gradient - adjoint(exp_se3(s)).transpose() * g0;
     EXPECT_LT((state.memory.hessian * s - y).norm(), 1e-9 * y.norm()) << name << " (" << law->info.name << ")";
   }
 }

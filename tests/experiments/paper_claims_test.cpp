@@ -148,30 +148,23 @@ TEST(PaperClaims, PmjConvergesFromTheChaumetteConundrum) {
   EXPECT_LT(result.final_error, camera_options("pmj").tolerance);
 }
 
-// 5 cm and 5 degrees, along and about a few directions.
-std::vector<Vector6d> small_displacements() {
+// A displacement of `metres` and `radians`, along and about a few directions.
+std::vector<Vector6d> displacements(double metres, double radians) {
   const Eigen::Vector3d directions[][2] = {{{1, -2, 2}, {-1, 2, 2}}, {{1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {0, 0, 1}}};
   std::vector<Vector6d> starts;
   for (const auto& [t, r] : directions) {
-    starts.push_back((Vector6d() << t.normalized() * 0.05, r.normalized() * (5.0 * std::numbers::pi / 180.0)).finished());
+    starts.push_back((Vector6d() << t.normalized() * metres, r.normalized() * radians).finished());
   }
   return starts;
 }
 
-// Laws that genuinely fail from some of these starts, reported to the lead:
-//  - Newton: its Hessian J^T J + S is indefinite already. On a planar target 0.4 m wide at 1 m the
-//    tx/wy coupling leaves J^T J an eigenvalue of about 2e-3, while the second-order term S of a
-//    5 cm, 5 degree error is about 0.07 (Sec. III-B: "NM may not converge when the Hessian is
-//    negative definite").
-//  - DFP: from 5 cm along x and 5 degrees about y its Hessian estimate grows eigenvalues of 1e6 in
-//    the first steps, and the steps along them stall (error 7e-4 after 4e5 steps). BFGS corrects
-//    such over-estimates; DFP does not.
-// LawsThatFailFromASmallDisplacementStillFail says when one of them is fixed.
-constexpr std::array<std::string_view, 3> kLawsThatFail{"newton-desired", "newton-current", "dfp"};
-bool fails_here(std::string_view law) { return std::ranges::find(kLawsThatFail, law) != kLawsThatFail.end(); }
+constexpr double kDegree = std::numbers::pi / 180.0;
 
-// The first-order laws get there slowly along that weak direction: steepest descent contracts it
-// by lambda dt 2e-3 per step, about 1e5 steps to 1e-6, so the budget is large; the gains are the defaults.
+bool is_newton(std::string_view law) { return law.starts_with("newton"); }
+
+// The first-order laws get there slowly along the target's weak direction (tx against wy): steepest
+// descent contracts it by lambda dt 2e-3 per step, about 1e5 steps to 1e-6, so the budget is large;
+// the gains are the defaults.
 IbvsRunOptions patient_options(std::string_view law) {
   IbvsRunOptions options = camera_options(law);
   options.max_iterations = 400000;
@@ -180,8 +173,8 @@ IbvsRunOptions patient_options(std::string_view law) {
 
 TEST(PaperClaims, EveryLawConvergesFromASmallDisplacement) {
   for (const Law<6>& law : laws<6>()) {
-    if (fails_here(law.info.name)) continue;
-    for (const Vector6d& start : small_displacements()) {
+    if (is_newton(law.info.name)) continue;  // NewtonConvergesOnlyNearTheGoal
+    for (const Vector6d& start : displacements(0.05, 5 * kDegree)) {
       const IbvsResult result = run_ibvs({default_target(), start, std::nullopt}, patient_options(law.info.name));
       EXPECT_TRUE(result.converged) << law.info.name << " from " << start.transpose() << ": "
                                     << failure_name(result.failure) << ", error " << result.final_error << " after "
@@ -190,13 +183,23 @@ TEST(PaperClaims, EveryLawConvergesFromASmallDisplacement) {
   }
 }
 
-TEST(PaperClaims, LawsThatFailFromASmallDisplacementStillFail) {
-  for (const std::string_view law : kLawsThatFail) {
-    int failures = 0;
-    for (const Vector6d& start : small_displacements()) {
-      failures += run_ibvs({default_target(), start, std::nullopt}, patient_options(law)).converged ? 0 : 1;
+// Sec. III-B: Newton "may not converge when the Hessian is negative definite", and Sec. V: it
+// "performs correctly only in a neighborhood of the solution". On this planar target 0.4 m wide at
+// 1 m, J^T J has an eigenvalue of about 2e-3 (tx against wy), and the second-order term of a 5 cm,
+// 5 degree error is about 0.07: the Hessian is indefinite there. Both Newton laws converge from
+// 5 mm and 0.5 degree; from 5 cm and 5 degrees each fails from at least one direction, where
+// Gauss-Newton converges from all.
+TEST(PaperClaims, NewtonConvergesOnlyNearTheGoal) {
+  for (const std::string_view law : {"newton-desired", "newton-current"}) {
+    for (const Vector6d& start : displacements(0.005, 0.5 * kDegree)) {
+      const IbvsResult result = run_ibvs({default_target(), start, std::nullopt}, patient_options(law));
+      EXPECT_TRUE(result.converged) << law << " from " << start.transpose() << ": " << failure_name(result.failure);
     }
-    EXPECT_GT(failures, 0) << law << " now converges from every small displacement: take it out of kLawsThatFail";
+    int failures = 0;
+    for (const Vector6d& start : displacements(0.05, 5 * kDegree)) {
+      failures += run_ibvs({default_target(), start, std::nullopt}, camera_options(law)).converged ? 0 : 1;
+    }
+    EXPECT_GT(failures, 0) << law << " converges from every 5 cm, 5 degree start";
   }
 }
 

@@ -57,6 +57,23 @@ TEST(Se3, IntegrationMovesAlongTheCurrentOpticalAxis) {
   EXPECT_NEAR(expected.x(), 2.0, 1e-12);  // the optical axis was turned to world +x
 }
 
+TEST(Se3, AdjointConjugatesTwists) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Isometry3d T = exp_se3(random_twist(rng, 1.0));
+    const Twist xi = random_twist(rng, 0.5);
+    const Eigen::Isometry3d conjugated = T * exp_se3(xi) * T.inverse();
+    EXPECT_LT((exp_se3(adjoint(T) * xi).matrix() - conjugated.matrix()).norm(), 1e-12);
+  }
+}
+
+// A twist is its own exponential's fixed point: the step a camera took reads the same in the frame
+// it arrived in.
+TEST(Se3, ATwistIsInvariantUnderItsOwnAdjoint) {
+  const Twist xi = (Twist() << 0.1, -0.2, 0.3, 0.4, 0.1, -0.3).finished();
+  EXPECT_LT((adjoint(exp_se3(xi)) * xi - xi).norm(), 1e-14);
+}
+
 TEST(Se3, PoseVectorRoundTrips) {
   const Vector6d p = (Vector6d() << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6).finished();
   EXPECT_LT((pose_to_vector(pose_from_vector(p)) - p).norm(), 1e-12);

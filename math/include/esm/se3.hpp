@@ -28,6 +28,11 @@ Eigen::Isometry3d exp_se3(const Twist& xi);
 // log: SE(3) -> se(3), the inverse of exp_se3 for rotations of angle < pi.
 Twist log_se3(const Eigen::Isometry3d& T);
 
+// Ad_T, which carries twists from frame b to frame a for T = T_ab:  xi_a = Ad_T xi_b, and
+// T exp(xi_b) T^-1 = exp(Ad_T xi_b). In (v, w) order: Ad_T = [R, [t]x R; 0, R]. Covectors on twists
+// (gradients) go the other way: g_b = Ad_T^T g_a.
+Matrix6d adjoint(const Eigen::Isometry3d& T);
+
 // T <- T * exp(xi * dt): the camera moves with the twist xi, held for dt seconds, in its own frame.
 Eigen::Isometry3d integrate_twist(const Eigen::Isometry3d& T, const Twist& xi, double dt);
 
