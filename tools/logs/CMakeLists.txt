@@ -1,8 +1,3 @@
-# The shared process helpers live beside the tools; tools/CMakeLists.txt's list does not name them yet.
-if(NOT TARGET esm_cli)
-  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../cli ${CMAKE_BINARY_DIR}/tools/cli)
-endif()
-
 # Logs and runs: esm-log2csv exports a log, esm-verify-log recomputes its twists bit for bit (with the
 # controller's own library), esm-monitor summarises a live run.
 add_executable(esm-log2csv log2csv_main.cpp)
