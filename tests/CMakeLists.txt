@@ -6,6 +6,8 @@ function(esm_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(support)
+
 # One folder per area; each owns its CMakeLists.txt.
 foreach(dir math control experiments domain vision system)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -1,46 +1,11 @@
-// A control step allocates nothing once its state is made. Allocations are counted at malloc, which
-// both operator new and Eigen's own allocator end in, by interposing glibc's allocator entry points.
+// A control step allocates nothing once its state is made (allocations counted at malloc).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
 #include <memory>
 
+#include "allocation_counter.hpp"
 #include "esm/visual_servo.hpp"
 #include "servo_fixture.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-
-void* malloc(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-}
 
 namespace esm {
 namespace {
@@ -57,24 +22,24 @@ TEST(Allocation, ControlStepsAllocateNothingForAnyLaw) {
       config.law = &law;
       config.gain.adaptive = true;
       ServoState state(n);
-      const long before = allocations.load();
+      const long before = testing::allocation_count();
       for (int step = 0; step < 3; ++step) {
         ASSERT_TRUE(commands_motion(servo_step(config, current, desired, state).status)) << law.info.name;
       }
       servo_step(config, conundrum, desired, state);
-      EXPECT_EQ(allocations.load() - before, 0) << law.info.name << " with " << n << " points";
+      EXPECT_EQ(testing::allocation_count() - before, 0) << law.info.name << " with " << n << " points";
     }
   }
 }
 
 TEST(Allocation, TheCounterSeesEigenAndOperatorNew) {
-  long before = allocations.load();
+  long before = testing::allocation_count();
   Eigen::VectorXd v(100);
   v.setZero();
-  EXPECT_GT(allocations.load() - before, 0);
-  before = allocations.load();
+  EXPECT_GT(testing::allocation_count() - before, 0);
+  before = testing::allocation_count();
   auto boxed = std::make_unique<double>(1.0);
-  EXPECT_GT(allocations.load() - before, 0);
+  EXPECT_GT(testing::allocation_count() - before, 0);
   EXPECT_EQ(*boxed + v.sum(), 1.0);
 }
 

@@ -6,10 +6,10 @@ esm_add_test(test_experiment
   SOURCES ibvs_simulation_test.cpp
   LIBS esm_experiment
   LABELS unit)
-# Its own binary: it interposes malloc to count allocations.
+# Its own binary: it counts every allocation of the process.
 esm_add_test(test_experiment_allocation
   SOURCES run_allocation_test.cpp
-  LIBS esm_experiment
+  LIBS esm_experiment esm_test_allocation_counter
   LABELS unit)
 esm_add_test(test_experiment_cli
   SOURCES cli_test.cpp

@@ -1,54 +1,18 @@
 // A simulated run allocates its buffers once: its iterations allocate nothing when no trajectory is
-// recorded, so a Monte-Carlo study pays per run, not per step. Allocations are counted at malloc, as
-// in tests/control/allocation_test.cpp.
+// recorded, so a Monte-Carlo study pays per run, not per step. Allocations are counted at malloc, by tests/support/allocation_counter.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
-
+#include "allocation_counter.hpp"
 #include "esm/ibvs_simulation.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-
-void* malloc(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-}
 
 namespace esm {
 namespace {
 
 long allocations_of_run(const IbvsScenario& scenario, const IbvsRunOptions& options) {
-  const long before = allocations.load();
+  const long before = testing::allocation_count();
   const IbvsResult result = run_ibvs(scenario, options);
   EXPECT_EQ(result.failure, RunFailure::max_iterations);
-  return allocations.load() - before;
+  return testing::allocation_count() - before;
 }
 
 TEST(RunAllocation, IterationsAllocateNothingForAnyLaw) {

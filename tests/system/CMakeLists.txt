@@ -5,10 +5,10 @@ esm_add_test(test_system_units
   SOURCES controller_core_test.cpp latest_value_test.cpp messages_test.cpp camera_kinematics_test.cpp
   LIBS esm_controller_loop esm_sim esm_cli Threads::Threads
   LABELS unit)
-# Its own binary: it replaces the global operator new to count allocations.
+# Its own binary: it counts every allocation of the process.
 esm_add_test(test_controller_allocation
   SOURCES controller_allocation_test.cpp
-  LIBS esm_controller_loop
+  LIBS esm_controller_loop esm_test_allocation_counter
   LABELS unit)
 
 # End to end: the real processes over real LCM, each test on its own udpm port.

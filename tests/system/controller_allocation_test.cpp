@@ -1,28 +1,15 @@
-// A controller tick allocates nothing: counted by replacing the global operator new.
+// A controller tick allocates nothing (allocations counted at malloc, Eigen's included).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <memory>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "controller_fixture.hpp"
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
 #include "esm/latest_value.hpp"
 #include "esm/loop_statistics.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace esm {
 namespace {
@@ -44,7 +31,7 @@ TEST(ControllerAllocation, ATickAllocatesNothingWhateverItsInput) {
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(msg.getEncodedSize()));
     LoopStatistics stats(0.01, 100);
 
-    const long before = allocations.load();
+    const long before = esm::testing::allocation_count();
     core.tick(nullptr, 0);
     for (std::size_t k = 0; k < frames.size(); ++k) {
       latest->write_slot() = frames[k];
@@ -58,14 +45,14 @@ TEST(ControllerAllocation, ATickAllocatesNothingWhateverItsInput) {
       }
     }
     stats.take();
-    EXPECT_EQ(allocations.load() - before, 0) << law.info.name;
+    EXPECT_EQ(esm::testing::allocation_count() - before, 0) << law.info.name;
   }
 }
 
 TEST(ControllerAllocation, TheCounterSeesAllocations) {
-  const long before = allocations.load();
+  const long before = esm::testing::allocation_count();
   std::vector<int> v(100);
-  EXPECT_GT(allocations.load() - before, 0);
+  EXPECT_GT(esm::testing::allocation_count() - before, 0);
 }
 
 }  // namespace
