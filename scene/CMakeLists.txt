@@ -7,3 +7,4 @@ add_library(esm_scene
   src/scene.cpp)
 target_include_directories(esm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_scene PUBLIC esm_math PRIVATE opencv_core esm_warnings)
+add_subdirectory(tag_family)

@@ -16,5 +16,5 @@ add_library(esm_vision
 target_include_directories(esm_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_vision
   PUBLIC esm_math esm_scene opencv_core
-  PRIVATE apriltag::apriltag opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio esm_warnings)
+  PRIVATE esm_tag_family apriltag::apriltag opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio esm_warnings)
 add_subdirectory(process)

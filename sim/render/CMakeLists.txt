@@ -10,4 +10,4 @@ add_library(esm_render
 target_include_directories(esm_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_render
   PUBLIC esm_math esm_scene opencv_core
-  PRIVATE PkgConfig::OSMESA apriltag::apriltag apriltag::apriltag-utils opencv_imgproc opencv_calib3d esm_warnings)
+  PRIVATE PkgConfig::OSMESA esm_tag_family apriltag::apriltag apriltag::apriltag-utils opencv_imgproc opencv_calib3d esm_warnings)

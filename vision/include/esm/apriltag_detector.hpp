@@ -58,7 +58,5 @@ class AprilTagDetector {
   std::unique_ptr<Impl> impl_;
 };
 
-// Families AprilTag 3 provides, e.g. for --help texts.
-std::vector<std::string> apriltag_families();
 
 }  // namespace esm

@@ -1,0 +1,53 @@
+#include "esm/tag_family.hpp"
+
+#include <apriltag/tag16h5.h>
+#include <apriltag/tag25h9.h>
+#include <apriltag/tag36h10.h>
+#include <apriltag/tag36h11.h>
+#include <apriltag/tagCircle21h7.h>
+#include <apriltag/tagCircle49h12.h>
+#include <apriltag/tagCustom48h12.h>
+#include <apriltag/tagStandard41h12.h>
+#include <apriltag/tagStandard52h13.h>
+
+#include <stdexcept>
+
+namespace esm {
+namespace {
+
+struct FamilyFunctions {
+  const char* name;
+  apriltag_family_t* (*create)();
+  void (*destroy)(apriltag_family_t*);
+};
+
+constexpr FamilyFunctions kFamilies[] = {
+    {"tag36h11", tag36h11_create, tag36h11_destroy},
+    {"tag36h10", tag36h10_create, tag36h10_destroy},
+    {"tag25h9", tag25h9_create, tag25h9_destroy},
+    {"tag16h5", tag16h5_create, tag16h5_destroy},
+    {"tagCircle21h7", tagCircle21h7_create, tagCircle21h7_destroy},
+    {"tagCircle49h12", tagCircle49h12_create, tagCircle49h12_destroy},
+    {"tagCustom48h12", tagCustom48h12_create, tagCustom48h12_destroy},
+    {"tagStandard41h12", tagStandard41h12_create, tagStandard41h12_destroy},
+    {"tagStandard52h13", tagStandard52h13_create, tagStandard52h13_destroy},
+};
+
+}  // namespace
+
+std::vector<std::string> tag_family_names() {
+  std::vector<std::string> names;
+  for (const auto& f : kFamilies) names.emplace_back(f.name);
+  return names;
+}
+
+TagFamilyPtr make_tag_family(std::string_view name) {
+  for (const auto& f : kFamilies) {
+    if (name == f.name) return TagFamilyPtr(f.create(), f.destroy);
+  }
+  std::string known;
+  for (const auto& f : kFamilies) known += (known.empty() ? "" : ", ") + std::string(f.name);
+  throw std::invalid_argument("unknown tag family '" + std::string(name) + "' (known: " + known + ")");
+}
+
+}  // namespace esm
