@@ -15,24 +15,33 @@ using Vec = Eigen::Matrix<double, Dim, 1>;
 template <int Dim>
 using Mat = Eigen::Matrix<double, Dim, Dim>;
 
-// A^T B for tall A, B with Dim columns. Coefficient-wise: the result is tiny, and Eigen's blocked
-// GEMM costs more in set-up than the whole product at the point counts of visual servoing.
+// A^T B for tall A, B with Dim columns, accumulated a row at a time: the result is tiny, and both
+// Eigen's blocked GEMM and its lazy product cost more than the arithmetic at the point counts of
+// visual servoing.
 template <int Dim, typename A, typename B>
 Mat<Dim> gram(const A& a, const B& b) {
-  return a.transpose().lazyProduct(b);
+  Mat<Dim> G = Mat<Dim>::Zero();
+  for (Eigen::Index r = 0; r < a.rows(); ++r) {
+    const Eigen::Matrix<double, Dim, 1> ar = a.row(r).transpose(), br = b.row(r).transpose();
+    G.noalias() += ar * br.transpose();
+  }
+  return G;
 }
 
-// The Gram blocks every second-order law needs, formed once: J1^T J1, J2^T J2, J1^T J2, J1^T e, J2^T e.
+// The Gram blocks MJP needs, in one pass over the rows: J1^T J1, J2^T J2, J1^T J2, J1^T e, J2^T e.
 template <int Dim>
 struct GramBlocks {
-  Mat<Dim> g11, g22, g12;
-  Vec<Dim> b1, b2;
-  explicit GramBlocks(const LawInputs<Dim>& in)
-      : g11(gram<Dim>(in.J_desired, in.J_desired)),
-        g22(gram<Dim>(in.J_current, in.J_current)),
-        g12(gram<Dim>(in.J_desired, in.J_current)) {
-    b1.noalias() = in.J_desired.transpose() * in.error;
-    b2.noalias() = in.J_current.transpose() * in.error;
+  Mat<Dim> g11 = Mat<Dim>::Zero(), g22 = Mat<Dim>::Zero(), g12 = Mat<Dim>::Zero();
+  Vec<Dim> b1 = Vec<Dim>::Zero(), b2 = Vec<Dim>::Zero();
+  explicit GramBlocks(const LawInputs<Dim>& in) {
+    for (Eigen::Index r = 0; r < in.J_desired.rows(); ++r) {
+      const Eigen::Matrix<double, Dim, 1> j1 = in.J_desired.row(r).transpose(), j2 = in.J_current.row(r).transpose();
+      g11.noalias() += j1 * j1.transpose();
+      g22.noalias() += j2 * j2.transpose();
+      g12.noalias() += j1 * j2.transpose();
+      b1 += in.error(r) * j1;
+      b2 += in.error(r) * j2;
+    }
   }
 };
 
@@ -79,7 +88,7 @@ LawStatus solve_positive_definite(const Mat<Dim>& H, const Vec<Dim>& b, Vec<Dim>
 // Once the camera has turned away from pi the matrix regains full rank and the law takes over.
 // `blind` holds unit twist directions in its first `count` columns.
 template <int Dim>
-LawStatus resolve_conundrum(const Mat<Dim>& blind, int count, const GramBlocks<Dim>& gram, double error_norm,
+LawStatus resolve_conundrum(const Mat<Dim>& blind, int count, const Mat<Dim>& gram_desired, double error_norm,
                             Vec<Dim>& d) {
   if constexpr (Dim != 6) {
     return LawStatus::rank_deficient;
@@ -94,7 +103,7 @@ LawStatus resolve_conundrum(const Mat<Dim>& blind, int count, const GramBlocks<D
     if (axis(largest) < 0.0) axis = -axis;
     Vec<6> turn = Vec<6>::Zero();
     turn.template tail<3>() = axis;
-    const double visible = std::sqrt(turn.dot(gram.g11 * turn));
+    const double visible = std::sqrt(turn.dot(gram_desired * turn));
     if (!(visible > 0.0)) return LawStatus::rank_deficient;
     d -= (error_norm / visible) * turn;
     return LawStatus::conundrum;
@@ -250,19 +259,32 @@ LawStatus mjp(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<D
   GramPseudoInverse<Dim> w;
   w.compute(0.25 * (G1 + G2 + cross + cross.transpose()), o.pinv_threshold);
   if (w.full_rank()) return p1.full_rank() && p2.full_rank() ? LawStatus::ok : LawStatus::rank_deficient;
-  return resolve_conundrum<Dim>(w.null_space(), Dim - w.rank(), gram, in.error.norm(), d);
+  return resolve_conundrum<Dim>(w.null_space(), Dim - w.rank(), gram.g11, in.error.norm(), d);
 }
 
-// Eq. 26: d = 2 (J1 + J2)+ Delta s = Jm+ Delta s with the mean Jm = 1/2 (J1 + J2), whose Gram
-// matrix is 1/4 (G1 + C + C^T + G2).
+// (J1 + J2)^T (J1 + J2): one Gram product instead of the three blocks MJP needs, and no buffer for
+// the sum (Eigen would allocate one to evaluate it inside a product).
+template <int Dim>
+Mat<Dim> gram_of_sum(const LawInputs<Dim>& in) {
+  Mat<Dim> G = Mat<Dim>::Zero();
+  for (Eigen::Index r = 0; r < in.J_desired.rows(); ++r) {
+    const Eigen::Matrix<double, Dim, 1> j = (in.J_desired.row(r) + in.J_current.row(r)).transpose();
+    G.noalias() += j * j.transpose();
+  }
+  return G;
+}
+
+// Eq. 26: d = 2 (J1 + J2)+ Delta s = Jm+ Delta s with the mean Jm = 1/2 (J1 + J2).
 template <int Dim>
 LawStatus pmj(const LawInputs<Dim>& in, const LawOptions& o, QuasiNewtonMemory<Dim>&, Vec<Dim>& d) {
-  const GramBlocks<Dim> gram(in);
   GramPseudoInverse<Dim> pinv;
-  pinv.compute(0.25 * (gram.g11 + gram.g22 + gram.g12 + gram.g12.transpose()), o.pinv_threshold);
-  d = pinv.solve(0.5 * (gram.b1 + gram.b2));
+  pinv.compute(0.25 * gram_of_sum(in), o.pinv_threshold);
+  Vec<Dim> b;
+  b.noalias() = 0.5 * (in.J_desired.transpose() * in.error + in.J_current.transpose() * in.error);
+  d = pinv.solve(b);
   if (pinv.full_rank()) return LawStatus::ok;
-  return resolve_conundrum<Dim>(pinv.null_space(), Dim - pinv.rank(), gram, in.error.norm(), d);
+  return resolve_conundrum<Dim>(pinv.null_space(), Dim - pinv.rank(), gram<Dim>(in.J_desired, in.J_desired),
+                                in.error.norm(), d);
 }
 
 template <int Dim>

@@ -31,9 +31,24 @@ Eigen::Matrix<double, 2, 6> point_interaction_matrix(double x, double y, double 
   return L;
 }
 
+// Column by column, as L is stored: the hot path of every control step.
 void interaction_matrix(const PointFeatures& features, Eigen::Ref<InteractionMatrix> L) {
-  for (Eigen::Index i = 0; i < features.size(); ++i) {
-    L.middleRows<2>(2 * i) = point_interaction_matrix(features.xy(0, i), features.xy(1, i), features.depth(i));
+  const Eigen::Index n = features.size();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double x = features.xy(0, i), y = features.xy(1, i), inv_z = 1.0 / features.depth(i);
+    const Eigen::Index r = 2 * i;
+    L(r, 0) = -inv_z;
+    L(r + 1, 0) = 0.0;
+    L(r, 1) = 0.0;
+    L(r + 1, 1) = -inv_z;
+    L(r, 2) = x * inv_z;
+    L(r + 1, 2) = y * inv_z;
+    L(r, 3) = x * y;
+    L(r + 1, 3) = 1.0 + y * y;
+    L(r, 4) = -(1.0 + x * x);
+    L(r + 1, 4) = -x * y;
+    L(r, 5) = y;
+    L(r + 1, 5) = -x;
   }
 }
 
