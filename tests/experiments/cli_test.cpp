@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 
 namespace {
@@ -79,10 +80,15 @@ TEST(ExperimentCli, BadPointsRowNamesTheLine) {
 }
 
 TEST(ExperimentCli, UnknownFlagsAndLawsAreUsageErrors) {
-  for (const std::string arguments : {"ibvs --no-such-flag", "ibvs --law no-such-law", "toy --gain fast", "sweep"}) {
+  // Each message names what was wrong.
+  const std::pair<std::string, std::string> cases[] = {{"ibvs --no-such-flag", "unknown flag --no-such-flag"},
+                                                       {"ibvs --law no-such-law", "unknown law 'no-such-law'"},
+                                                       {"toy --gain fast", "--gain: 'fast'"},
+                                                       {"sweep", "--out DIR is required"}};
+  for (const auto& [arguments, message] : cases) {
     const Outcome outcome = run(arguments);
     EXPECT_EQ(outcome.exit_code, 2) << arguments;
-    EXPECT_NE(outcome.output.find("error:"), std::string::npos) << arguments << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(message), std::string::npos) << arguments << ": " << outcome.output;
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "controller_fixture.hpp"
 #include "esm/controller_messages.hpp"
@@ -123,6 +124,24 @@ TEST(FlagParser, FlagsOverrideTheConfigurationFileAndBadValuesAreNamed) {
   const char* unknown[] = {"test", "--no-such-flag"};
   EXPECT_EQ(flags.parse(2, unknown), 2);
   std::filesystem::remove(path);
+}
+
+TEST(FlagParser, UsageNamesEachValueAndShowsItsDefault) {
+  double gain = 0.5;
+  int steps = 3;
+  std::string out;
+  FlagParser flags("test", "");
+  flags.add("gain", "the gain", gain, "LAMBDA");
+  flags.add("steps", "how many", steps);
+  flags.add("out", "where to write", out, "DIR");
+  std::ostringstream usage;
+  flags.print_usage(usage);
+  const std::string text = usage.str();
+  EXPECT_NE(text.find("--gain LAMBDA"), std::string::npos) << text;
+  EXPECT_NE(text.find("the gain (default 0.5)"), std::string::npos) << text;
+  EXPECT_NE(text.find("--steps N"), std::string::npos) << text;
+  EXPECT_NE(text.find("--out DIR"), std::string::npos) << text;
+  EXPECT_EQ(text.find("where to write (default"), std::string::npos) << text;
 }
 
 TEST(FlagParser, PosesAreSixNumbers) {

@@ -12,12 +12,12 @@ target_link_libraries(esm_experiment PUBLIC esm_control esm_math PRIVATE esm_war
 # esm-experiment, in build/tools/ where tools/esm looks for it.
 add_executable(esm-experiment
   cli/main.cpp
-  cli/flags.cpp
+  cli/law_lookup.cpp
   cli/io.cpp
   cli/camera_run_flags.cpp
   cli/toy_command.cpp
   cli/ibvs_command.cpp
   cli/sweep_command.cpp
   cli/convergence_command.cpp)
-target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_warnings)
+target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_cli esm_warnings)
 set_target_properties(esm-experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

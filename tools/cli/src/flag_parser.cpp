@@ -24,7 +24,8 @@ T parse_number(std::string_view text) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (ec != std::errc() || ptr != end || text.empty()) {
-    throw std::invalid_argument("'" + std::string(text) + "' is not a number");
+    const char* what = std::is_integral_v<T> ? "' is not an integer" : "' is not a number";
+    throw std::invalid_argument("'" + std::string(text) + what);
   }
   if constexpr (std::is_floating_point_v<T>) {
     if (!std::isfinite(value)) throw std::invalid_argument("'" + std::string(text) + "' is not finite");
@@ -50,23 +51,23 @@ std::string shown(const T& value) {
 FlagParser::FlagParser(std::string program, std::string summary)
     : program_(std::move(program)), summary_(std::move(summary)) {}
 
-void FlagParser::add(std::string name, std::string help, double& target) {
-  add_custom(std::move(name), "X", std::move(help), shown(target),
+void FlagParser::add(std::string name, std::string help, double& target, std::string value_name) {
+  add_custom(std::move(name), std::move(value_name), std::move(help), shown(target),
              [&target](std::string_view v) { target = parse_number<double>(v); });
 }
 
-void FlagParser::add(std::string name, std::string help, int& target) {
-  add_custom(std::move(name), "N", std::move(help), shown(target),
+void FlagParser::add(std::string name, std::string help, int& target, std::string value_name) {
+  add_custom(std::move(name), std::move(value_name), std::move(help), shown(target),
              [&target](std::string_view v) { target = parse_number<int>(v); });
 }
 
-void FlagParser::add(std::string name, std::string help, std::int64_t& target) {
-  add_custom(std::move(name), "N", std::move(help), shown(target),
+void FlagParser::add(std::string name, std::string help, std::int64_t& target, std::string value_name) {
+  add_custom(std::move(name), std::move(value_name), std::move(help), shown(target),
              [&target](std::string_view v) { target = parse_number<std::int64_t>(v); });
 }
 
-void FlagParser::add(std::string name, std::string help, std::string& target) {
-  add_custom(std::move(name), "S", std::move(help), target.empty() ? std::string() : target,
+void FlagParser::add(std::string name, std::string help, std::string& target, std::string value_name) {
+  add_custom(std::move(name), std::move(value_name), std::move(help), target.empty() ? std::string() : target,
              [&target](std::string_view v) { target = std::string(v); });
 }
 

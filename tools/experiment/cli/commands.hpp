@@ -1,36 +1,47 @@
 #pragma once
-// The subcommands of esm-experiment. Each parses its flags, runs, and returns the exit code;
-// bad flags throw UsageError (exit 2), unusable files std::runtime_error (exit 1).
+// The subcommands of esm-experiment. Each parses its flags with esm::FlagParser (0 after --help, 2
+// after a bad flag), runs, and returns the exit code; a bad combination of flags throws UsageError
+// (exit 2), an unusable file std::runtime_error (exit 1).
 
-#include <span>
+#include <stdexcept>
+#include <string>
 
+#include "esm/flag_parser.hpp"
 #include "esm/ibvs_simulation.hpp"
-#include "flags.hpp"
 
 namespace esm::cli {
 
-int toy_command(std::span<const char* const> args);
-int ibvs_command(std::span<const char* const> args);
-int sweep_command(std::span<const char* const> args);
-int convergence_command(std::span<const char* const> args);
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
-// The flags every camera run shares; their help states the defaults of camera_run_options().
-inline constexpr FlagSpec kPointsFlag{"points", "FILE",
-                                      "CSV rows X,Y,Z (m, desired camera frame); default: 6 points, a 0.4 x 0.3 m grid "
-                                      "at Z = 1 m"};
-inline constexpr FlagSpec kGainFlag{"gain", "LAMBDA", "the gain lambda of v = -lambda d (default 1)"};
-inline constexpr FlagSpec kDtFlag{"dt", "SECONDS", "the step: T <- T exp(v dt) (default 0.04)"};
-inline constexpr FlagSpec kMaxIterFlag{"max-iter", "N", "the most twists applied (default 2000)"};
-inline constexpr FlagSpec kTolFlag{"tol", "E", "converged when |Delta s| < E (default 1e-6)"};
-inline constexpr FlagSpec kNoSaturationFlag{"no-saturation", "",
-                                            "do not limit the twist (default: |v| <= 0.5 m/s and |w| <= 1 rad/s by one "
-                                            "common factor, which keeps its direction)"};
-inline constexpr FlagSpec kCameraFlag{"camera", "",
-                                      "fail when a point leaves a 640 x 480 image with f = 600 px (default: an "
-                                      "unbounded image plane)"};
+// argv[0] is the subcommand's name, as FlagParser::parse expects.
+int toy_command(int argc, const char* const* argv);
+int ibvs_command(int argc, const char* const* argv);
+int sweep_command(int argc, const char* const* argv);
+int convergence_command(int argc, const char* const* argv);
 
-// The target and the run options from those flags.
-Eigen::Matrix3Xd target_from(const Flags& flags);
-IbvsRunOptions camera_run_options(const Flags& flags);
+// --start tx,ty,tz,rx,ry,rz: a camera pose in the desired camera frame.
+void add_start_flag(FlagParser& flags, std::string help, std::string shown_default, Vector6d& start);
+
+// --points FILE, and the target it names: default_target() when none is given, otherwise the file's
+// points (std::runtime_error naming the file and line when it is unusable).
+void add_points_flag(FlagParser& flags, std::string& path);
+Eigen::Matrix3Xd target_from(const std::string& path);
+
+// The flags the ibvs and sweep runs share, as given; the defaults are those of IbvsRunOptions.
+struct CameraRunFlags {
+  std::string points;
+  IbvsRunOptions options;
+  bool no_saturation = false;
+  bool camera = false;
+};
+
+// --points, --gain, --dt, --max-iter, --tol, --no-saturation, --camera.
+void add_camera_run_flags(FlagParser& flags, CameraRunFlags& run);
+// The options those flags set, validated (UsageError otherwise).
+IbvsRunOptions camera_run_options(const CameraRunFlags& run);
+// The target and the image they set; the caller sets the start.
+IbvsScenario camera_scenario(const CameraRunFlags& run);
 
 }  // namespace esm::cli

@@ -6,23 +6,10 @@
 #include "commands.hpp"
 #include "esm/convergence_order.hpp"
 #include "io.hpp"
+#include "law_lookup.hpp"
 
 namespace esm::cli {
 namespace {
-
-constexpr FlagSpec kFlags[] = {
-    {"start", "tx,ty,tz,rx,ry,rz", "the start (default 0.02,-0.01,0.03,0.02,-0.03,0.785398: rz = pi/4 and a small offset)"},
-    {"laws", "A,B,...", "the laws (default all)"},
-    {"max-iter", "N", "the most steps (default 200)"},
-    {"tol", "E", "converged when |Delta s| < E (default 1e-12)"},
-    kPointsFlag,
-    {"csv", "FILE", "the error sequences: law,iter,error_norm"},
-};
-constexpr Command kCommand{"convergence",
-                           "The steps each law needs to reach |Delta s| < 1e-12 with full steps (lambda = 1, dt = 1, "
-                           "no saturation), and the order q of convergence estimated from the last errors above 1e-14 "
-                           "as q = log(e[k+1]/e[k]) / log(e[k]/e[k-1]). Prints a Markdown table.",
-                           kFlags};
 
 std::string order_text(const std::optional<double>& order) {
   if (!order) return "-";
@@ -33,32 +20,37 @@ std::string order_text(const std::optional<double>& order) {
 
 }  // namespace
 
-int convergence_command(std::span<const char* const> args) {
-  const Flags flags(kCommand, args);
-  if (flags.help()) {
-    print_help(std::cout, kCommand);
-    return 0;
-  }
-  std::vector<std::string> all;
-  for (const Law<6>& law : laws<6>()) all.emplace_back(law.info.name);
+int convergence_command(int argc, const char* const* argv) {
+  IbvsScenario scenario;
+  scenario.start << 0.02, -0.01, 0.03, 0.02, -0.03, std::numbers::pi / 4;
   std::vector<const Law<6>*> chosen;
-  for (const std::string& name : flags.list("laws", all)) chosen.push_back(&camera_law(name));
-
+  for (const Law<6>& law : laws<6>()) chosen.push_back(&law);
   IbvsRunOptions options;
   options.servo.gain.constant = 1.0;
   options.servo.period = 1.0;
   options.servo.saturation.reset();
-  options.max_iterations = flags.integer("max-iter", 200);
-  options.tolerance = flags.number("tol", 1e-12);
+  options.max_iterations = 200;
+  options.tolerance = 1e-12;
+  std::string points, csv_path;
+  FlagParser flags("esm-experiment convergence",
+                   "The steps each law needs to reach |Delta s| < 1e-12 with full steps (lambda = 1, dt = 1, no "
+                   "saturation), and the order q of convergence estimated from the last errors above 1e-14 as q = "
+                   "log(e[k+1]/e[k]) / log(e[k]/e[k-1]). Prints a Markdown table.");
+  add_start_flag(flags, "the start", "0.02,-0.01,0.03,0.02,-0.03,0.785398: rz = pi/4 and a small offset",
+                 scenario.start);
+  flags.add_custom("laws", "A,B,...", "the laws", "all",
+                   [&chosen](std::string_view list) { chosen = laws_named(list); });
+  flags.add("max-iter", "the most steps", options.max_iterations);
+  flags.add("tol", "converged when |Delta s| < E", options.tolerance, "E");
+  add_points_flag(flags, points);
+  flags.add("csv", "the error sequences: law,iter,error_norm", csv_path, "FILE");
+  if (const auto exit = flags.parse(argc, argv)) return *exit;
   if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw UsageError("--max-iter and --tol must be positive");
-  IbvsScenario scenario;
-  scenario.target = target_from(flags);
-  const std::vector<double> start = flags.numbers("start", 6, {0.02, -0.01, 0.03, 0.02, -0.03, std::numbers::pi / 4});
-  scenario.start = Eigen::Map<const Vector6d>(start.data());
+  scenario.target = target_from(points);
 
   std::ofstream csv;
-  if (const auto path = flags.text("csv")) {
-    csv = open_output(*path);
+  if (!csv_path.empty()) {
+    csv = open_output(csv_path);
     csv << "law,iter,error_norm\n";
   }
   std::cout << "| law | paper | steps to 1e-12 | final error | order q | first errors |\n"

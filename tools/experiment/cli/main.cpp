@@ -1,7 +1,6 @@
 // esm-experiment: the paper's experiments, headless and deterministic.
 #include <iomanip>
 #include <iostream>
-#include <span>
 #include <string_view>
 
 #include "commands.hpp"
@@ -30,29 +29,30 @@ int laws_command() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::span<const char* const> all(argv, static_cast<std::size_t>(argc));
   if (argc < 2) {
     usage(std::cerr);
     return 2;
   }
-  const std::string_view command = all[1];
-  const auto args = all.subspan(2);
+  const std::string_view command = argv[1];
+  // Each subcommand sees its own name as argv[0], as FlagParser::parse expects.
   try {
     if (command == "-h" || command == "--help" || command == "help") {
       usage(std::cout);
       return 0;
     }
-    if (command == "toy") return esm::cli::toy_command(args);
-    if (command == "ibvs") return esm::cli::ibvs_command(args);
-    if (command == "sweep") return esm::cli::sweep_command(args);
-    if (command == "convergence") return esm::cli::convergence_command(args);
+    if (command == "toy") return esm::cli::toy_command(argc - 1, argv + 1);
+    if (command == "ibvs") return esm::cli::ibvs_command(argc - 1, argv + 1);
+    if (command == "sweep") return esm::cli::sweep_command(argc - 1, argv + 1);
+    if (command == "convergence") return esm::cli::convergence_command(argc - 1, argv + 1);
     if (command == "laws") return laws_command();
     if (command == "domain") return esm::run_domain_command(argc - 1, argv + 1);
     std::cerr << "esm-experiment: error: unknown command '" << command << "'\n";
     usage(std::cerr);
     return 2;
   } catch (const esm::cli::UsageError& e) {
-    std::cerr << "esm-experiment " << command << ": error: " << e.what() << "\n";
+    // As FlagParser reports a bad flag.
+    std::cerr << "esm-experiment " << command << ": " << e.what() << "\n(see esm-experiment " << command
+              << " --help)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "esm-experiment " << command << ": error: " << e.what() << "\n";

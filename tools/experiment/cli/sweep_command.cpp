@@ -7,20 +7,10 @@
 #include "commands.hpp"
 #include "esm/advance_retreat_study.hpp"
 #include "io.hpp"
+#include "law_lookup.hpp"
 
 namespace esm::cli {
 namespace {
-
-constexpr FlagSpec kFlags[] = {
-    {"out", "DIR", "where to write (required): runs/LAW-rzDEG.csv, summary.csv, cost_grid.csv"},
-    {"laws", "A,B,...", "the laws (default jp-desired,jp-current,mjp,pmj)"},
-    kPointsFlag, kGainFlag, kDtFlag, kMaxIterFlag, kTolFlag, kNoSaturationFlag, kCameraFlag,
-};
-constexpr Command kCommand{"sweep",
-                           "The advance/retreat study of Sec. VI: starts rotated by rz in {pi/6, pi/3, pi/2, 2pi/3, "
-                           "5pi/6, pi} about the optical axis (tz = 0), and rz = pi/4 for the detail plots, for each "
-                           "law. Also writes the cost over the (tz, rz) plane for the isolines of Figs. 2-5.",
-                           kFlags};
 
 // The (tz, rz) window of the isolines: tz from 1.5 m behind to just before the target plane, and both
 // turns, since a run from rz = pi may come back through -pi.
@@ -43,23 +33,25 @@ std::string run_name(std::string_view law, double rz) {
 
 }  // namespace
 
-int sweep_command(std::span<const char* const> args) {
-  const Flags flags(kCommand, args);
-  if (flags.help()) {
-    print_help(std::cout, kCommand);
-    return 0;
-  }
-  const auto out_dir = flags.text("out");
-  if (!out_dir) throw UsageError("--out DIR is required");
-  std::vector<const Law<6>*> chosen;
-  for (const std::string& name : flags.list("laws", {kSweepLaws.begin(), kSweepLaws.end()})) {
-    chosen.push_back(&camera_law(name));
-  }
-  IbvsRunOptions options = camera_run_options(flags);
-  IbvsScenario scenario;
-  scenario.target = target_from(flags);
-  if (flags.has("camera")) scenario.camera = PinholeCamera{};
-  const std::filesystem::path dir(*out_dir);
+int sweep_command(int argc, const char* const* argv) {
+  std::string out_dir;
+  std::string sweep_laws;  // kSweepLaws as --laws takes them
+  for (const std::string_view name : kSweepLaws) sweep_laws.append(sweep_laws.empty() ? "" : ",").append(name);
+  std::vector<const Law<6>*> chosen = laws_named(sweep_laws);
+  CameraRunFlags run;
+  FlagParser flags("esm-experiment sweep",
+                   "The advance/retreat study of Sec. VI: starts rotated by rz in {pi/6, pi/3, pi/2, 2pi/3, 5pi/6, "
+                   "pi} about the optical axis (tz = 0), and rz = pi/4 for the detail plots, for each law. Also "
+                   "writes the cost over the (tz, rz) plane for the isolines of Figs. 2-5.");
+  flags.add("out", "where to write (required): runs/LAW-rzDEG.csv, summary.csv, cost_grid.csv", out_dir, "DIR");
+  flags.add_custom("laws", "A,B,...", "the laws", sweep_laws,
+                   [&chosen](std::string_view list) { chosen = laws_named(list); });
+  add_camera_run_flags(flags, run);
+  if (const auto exit = flags.parse(argc, argv)) return *exit;
+  if (out_dir.empty()) throw UsageError("--out DIR is required");
+  IbvsRunOptions options = camera_run_options(run);
+  IbvsScenario scenario = camera_scenario(run);
+  const std::filesystem::path dir(out_dir);
 
   write_cost_grid(dir / "cost_grid.csv", scenario.target);
   std::ofstream summary = open_output(dir / "summary.csv");

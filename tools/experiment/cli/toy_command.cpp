@@ -4,22 +4,10 @@
 #include "commands.hpp"
 #include "esm/toy_problem.hpp"
 #include "io.hpp"
+#include "law_lookup.hpp"
 
 namespace esm::cli {
 namespace {
-
-constexpr FlagSpec kFlags[] = {
-    {"law", "NAME", "the law to run (default pmj)"},
-    {"all", "", "run every law"},
-    {"gain", "LAMBDA", "the step x <- x - lambda d (default 0.1)"},
-    {"max-iter", "N", "the most steps (default 1000)"},
-    {"tol", "E", "converged when |s(x) - s(x1)| < E (default 1e-10)"},
-    {"csv", "FILE", "the paths: law,start,iter,x,y,cost; start 0..3 is (-1.5,-1.5), (-1.5,1.5), (1.5,-1.5), (1.5,1.5)"},
-    {"grid", "FILE", "the cost over [-2, 2]^2 for the isolines: x,y,cost"},
-};
-constexpr Command kCommand{"toy",
-                           "The 2-D example of Sec. V: s(x) quadratic in x, x1 = (0.1, 0.2), four starts (+-1.5, +-1.5).",
-                           kFlags};
 
 void write_grid(const std::string& path) {
   std::ofstream out = open_output(path);
@@ -35,33 +23,41 @@ void write_grid(const std::string& path) {
 
 }  // namespace
 
-int toy_command(std::span<const char* const> args) {
-  const Flags flags(kCommand, args);
-  if (flags.help()) {
-    print_help(std::cout, kCommand);
-    return 0;
-  }
-  if (flags.has("all") && flags.has("law")) throw UsageError("give --law or --all, not both");
+int toy_command(int argc, const char* const* argv) {
   ToyRunOptions options;
-  options.gain = flags.number("gain", options.gain);
-  options.max_iterations = flags.integer("max-iter", options.max_iterations);
-  options.tolerance = flags.number("tol", options.tolerance);
+  const Law<2>* given = nullptr;  // by --law; otherwise ToyRunOptions's default
+  bool all = false;
+  std::string csv_path, grid_path;
+  FlagParser flags("esm-experiment toy",
+                   "The 2-D example of Sec. V: s(x) quadratic in x, x1 = (0.1, 0.2), four starts (+-1.5, +-1.5).");
+  flags.add_custom("law", "NAME", "the law to run", std::string(options.law->info.name),
+                   [&given](std::string_view name) { given = &law_named<2>(name); });
+  flags.add_switch("all", "run every law", all);
+  flags.add("gain", "the step x <- x - lambda d", options.gain, "LAMBDA");
+  flags.add("max-iter", "the most steps", options.max_iterations);
+  flags.add("tol", "converged when |s(x) - s(x1)| < E", options.tolerance, "E");
+  flags.add("csv",
+            "the paths: law,start,iter,x,y,cost; start 0..3 is (-1.5,-1.5), (-1.5,1.5), (1.5,-1.5), (1.5,1.5)",
+            csv_path, "FILE");
+  flags.add("grid", "the cost over [-2, 2]^2 for the isolines: x,y,cost", grid_path, "FILE");
+  if (const auto exit = flags.parse(argc, argv)) return *exit;
+  if (all && given != nullptr) throw UsageError("give --law or --all, not both");
   if (!(options.gain > 0.0)) throw UsageError("--gain must be positive");
   if (options.max_iterations < 0) throw UsageError("--max-iter must be non-negative");
   if (!(options.tolerance > 0.0)) throw UsageError("--tol must be positive");
 
   std::vector<const Law<2>*> chosen;
-  if (flags.has("all")) {
+  if (all) {
     for (const Law<2>& law : laws<2>()) chosen.push_back(&law);
   } else {
-    chosen.push_back(&toy_law(flags.text("law", "pmj")));
+    chosen.push_back(given != nullptr ? given : options.law);
   }
   std::ofstream csv;
-  if (const auto path = flags.text("csv")) {
-    csv = open_output(*path);
+  if (!csv_path.empty()) {
+    csv = open_output(csv_path);
     csv << "law,start,iter,x,y,cost\n";
   }
-  if (const auto path = flags.text("grid")) write_grid(*path);
+  if (!grid_path.empty()) write_grid(grid_path);
 
   std::cout << std::left << std::setw(16) << "law" << std::setw(14) << "start" << std::setw(11) << "converged"
             << std::setw(8) << "steps" << std::setw(12) << "path" << "failure\n";

@@ -21,10 +21,11 @@ class FlagParser {
  public:
   FlagParser(std::string program, std::string summary);
 
-  void add(std::string name, std::string help, double& target);
-  void add(std::string name, std::string help, int& target);
-  void add(std::string name, std::string help, std::int64_t& target);
-  void add(std::string name, std::string help, std::string& target);
+  // value_name stands for the value in the usage ("--out DIR"); the default shown is the target's value.
+  void add(std::string name, std::string help, double& target, std::string value_name = "X");
+  void add(std::string name, std::string help, int& target, std::string value_name = "N");
+  void add(std::string name, std::string help, std::int64_t& target, std::string value_name = "N");
+  void add(std::string name, std::string help, std::string& target, std::string value_name = "S");
   // A switch: "--name" sets it, "--name=false" or "name: false" in a file clears it.
   void add_switch(std::string name, std::string help, bool& target);
   // Any other type: set() throws std::invalid_argument with the reason when the value is bad.
