@@ -59,12 +59,6 @@ struct ProcessConfig {
   double duration = 0.0;
 };
 
-std::string law_names() {
-  std::string names;
-  for (const Law<6>& law : laws<6>()) names += (names.empty() ? "" : ", ") + std::string(law.info.name);
-  return names;
-}
-
 std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   FlagParser flags("esm-controller",
                    "Visual servo: matches FEATURES to the desired features by (tag id, corner), runs the control\n"

@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <array>
+#include <sstream>
+#include <stdexcept>
 
 #include "esm/pseudo_inverse.hpp"
 #include "esm/se3.hpp"
@@ -318,9 +320,32 @@ const Law<Dim>* find_law(std::string_view name) {
   return nullptr;
 }
 
+std::string law_names() {
+  std::string names;
+  for (const Law<6>& law : kLaws<6>) names.append(names.empty() ? "" : ", ").append(law.info.name);
+  return names;
+}
+
+template <int Dim>
+const Law<Dim>& law_named(std::string_view name) {
+  if (const Law<Dim>* law = find_law<Dim>(name)) return *law;
+  // Appended piece by piece: GCC 12 warns wrongly (-Wrestrict) about "literal" + std::string chains.
+  throw std::invalid_argument(std::string("unknown law '").append(name).append("'; the laws are ").append(law_names()));
+}
+
+std::vector<const Law<6>*> laws_named(std::string_view list) {
+  std::vector<const Law<6>*> chosen;
+  std::istringstream in{std::string(list)};
+  for (std::string name; std::getline(in, name, ',');) chosen.push_back(&law_named<6>(name));
+  if (chosen.empty()) throw std::invalid_argument("no law named in '" + std::string(list) + "'");
+  return chosen;
+}
+
 template std::span<const Law<2>> laws<2>();
 template std::span<const Law<6>> laws<6>();
 template const Law<2>* find_law<2>(std::string_view);
 template const Law<6>* find_law<6>(std::string_view);
+template const Law<2>& law_named<2>(std::string_view);
+template const Law<6>& law_named<6>(std::string_view);
 
 }  // namespace esm

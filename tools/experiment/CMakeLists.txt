@@ -12,7 +12,6 @@ target_link_libraries(esm_experiment PUBLIC esm_control esm_math PRIVATE esm_war
 # esm-experiment, in build/tools/ where tools/esm looks for it.
 add_executable(esm-experiment
   cli/main.cpp
-  cli/law_lookup.cpp
   cli/io.cpp
   cli/camera_run_flags.cpp
   cli/toy_command.cpp

@@ -14,7 +14,9 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace esm {
 
@@ -86,5 +88,15 @@ std::span<const Law<Dim>> laws();
 // nullptr when no law has that name.
 template <int Dim>
 const Law<Dim>* find_law(std::string_view name);
+
+// Every name, "jt-desired, jt-current, ...", for help texts and error messages.
+std::string law_names();
+
+// The law of that name; std::invalid_argument naming the laws otherwise.
+template <int Dim>
+const Law<Dim>& law_named(std::string_view name);
+
+// "a,b,c": those laws, in that order; std::invalid_argument for a name that is not one.
+std::vector<const Law<6>*> laws_named(std::string_view list);
 
 }  // namespace esm

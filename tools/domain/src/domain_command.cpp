@@ -16,19 +16,6 @@
 namespace esm {
 namespace {
 
-std::vector<const Law<6>*> parse_laws(std::string_view list) {
-  std::vector<const Law<6>*> laws;
-  std::string name;
-  std::istringstream in{std::string(list)};
-  while (std::getline(in, name, ',')) {
-    const Law<6>* law = find_law<6>(name);
-    if (law == nullptr) throw std::invalid_argument("unknown law '" + name + "'");
-    laws.push_back(law);
-  }
-  if (laws.empty()) throw std::invalid_argument("no law given");
-  return laws;
-}
-
 void write_csv(const std::string& path, const DomainOptions& options, const std::vector<DomainRecord>& records) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
@@ -101,7 +88,7 @@ int run_domain_command(int argc, const char* const* argv) {
     const auto parsed_sweep = sweep_from_name(sweep);
     if (!parsed_sweep) throw std::invalid_argument("unknown sweep '" + sweep + "' (rz, rotation, translation, combined)");
     options.sweep = *parsed_sweep;
-    if (!laws.empty()) options.laws = parse_laws(laws);
+    if (!laws.empty()) options.laws = laws_named(laws);
     if (!depth.empty() && depth != "desired") throw std::invalid_argument("--depth takes only 'desired'");
     options.perturbation.use_desired_depth = depth == "desired";
     if (seed < 0) throw std::invalid_argument("--seed must be non-negative");

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "esm/least_squares_laws.hpp"
 #include "esm/convergence_order.hpp"
 #include "io.hpp"
-#include "law_lookup.hpp"
 
 namespace esm::cli {
 namespace {

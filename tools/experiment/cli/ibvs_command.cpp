@@ -2,8 +2,8 @@
 #include <numbers>
 
 #include "commands.hpp"
+#include "esm/least_squares_laws.hpp"
 #include "io.hpp"
-#include "law_lookup.hpp"
 
 namespace esm::cli {
 

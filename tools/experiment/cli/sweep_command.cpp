@@ -5,9 +5,9 @@
 #include <numbers>
 
 #include "commands.hpp"
+#include "esm/least_squares_laws.hpp"
 #include "esm/advance_retreat_study.hpp"
 #include "io.hpp"
-#include "law_lookup.hpp"
 
 namespace esm::cli {
 namespace {

@@ -2,9 +2,9 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "esm/least_squares_laws.hpp"
 #include "esm/toy_problem.hpp"
 #include "io.hpp"
-#include "law_lookup.hpp"
 
 namespace esm::cli {
 namespace {
