@@ -144,6 +144,25 @@ TEST(FlagParser, UsageNamesEachValueAndShowsItsDefault) {
   EXPECT_EQ(text.find("where to write (default"), std::string::npos) << text;
 }
 
+TEST(FlagParser, PositionalArgumentsAreCollectedInOrderOnlyWhenDeclared) {
+  std::vector<std::string> images;
+  float decimate = 1.0f;
+  FlagParser flags("test", "");
+  flags.add("decimate", "", decimate);
+  flags.add_positional("IMAGE", "images to read", images);
+  const char* argv[] = {"test", "a.png", "--decimate", "2.5", "b.png"};
+  EXPECT_FALSE(flags.parse(5, argv).has_value());
+  EXPECT_EQ(images, (std::vector<std::string>{"a.png", "b.png"}));
+  EXPECT_EQ(decimate, 2.5f);
+  std::ostringstream usage;
+  flags.print_usage(usage);
+  EXPECT_NE(usage.str().find("[FLAGS] IMAGE..."), std::string::npos) << usage.str();
+
+  FlagParser strict("test", "");
+  const char* stray[] = {"test", "a.png"};
+  EXPECT_EQ(strict.parse(2, stray), 2);
+}
+
 TEST(FlagParser, PosesAreSixNumbers) {
   const auto a = parse_array<6>("0.1, -0.2,1e-3 0 [0] 1.5707963");
   EXPECT_EQ(a[2], 1e-3);

@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,37 +12,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "esm/flag_parser.hpp"
 #include "esm/image_files_source.hpp"
 #include "esm/video_capture_source.hpp"
 #include "esm/vision_pipeline.hpp"
 
 namespace {
-
-constexpr const char* kUsage = R"(Usage: esm-detect IMAGE... [--scene S | --camera CALIB.yaml [--side M]] [--overlay OUT.png] [options]
-       esm-detect --video FILE | --live INDEX  [same options]
-
-Detects AprilTags and prints, for each tag: id, corners (px), their depth, the tag pose and the
-reprojection error. IMAGE may be a file, a folder or a quoted glob ("shots/*.png").
-
-  --scene S          scene file: camera and tag sides; ids not in it are ignored
-                     (default: scene/scenes/default.yaml, unless --camera is given)
-  --camera FILE      OpenCV calibration YAML instead of a scene: every id is accepted, with --side
-  --side M           side of the black square, metres, with --camera (default 0.2)
-  --overlay OUT      draw the detections on the image; with several images, OUT-0000.png, ...
-  --video FILE       read a video file
-  --live INDEX       read a live camera (cv::VideoCapture index)
-  --family F         tag family (default tag36h11)
-  --decimate D       quad_decimate (default 1)
-  --sigma S          quad_sigma (default 0)
-  --min-margin M     minimum decision margin (default 20)
-  --max-hamming H    bits corrected, 0-3 (default 2)
-  --threads N        detector threads (default 1)
-  -h, --help         this text
-
-Pixels: pixel centres at integer coordinates (OpenCV's convention). Pose: T_camera_tag as
-translation (m) and rotation vector (rad), tag frame x right, y down, z into the tag.
-Exit status: 0 if every frame was read, 1 if one could not be, 2 on a usage error.
-)";
 
 struct Config {
   std::vector<std::string> images;
@@ -54,67 +30,41 @@ struct Config {
   esm::AprilTagOptions detector;
 };
 
-double parse_number(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
+std::optional<int> parse(int argc, char** argv, Config& c) {
+  esm::FlagParser flags(
+      "esm-detect",
+      "Detects AprilTags in images, a video or a live camera, and prints for each tag: id, corners (px),\n"
+      "their depth, the tag pose and the reprojection error.\n"
+      "Pixels: pixel centres at integer coordinates (OpenCV's convention). Pose: T_camera_tag as translation\n"
+      "(m) and rotation vector (rad), tag frame x right, y down, z into the tag.\n"
+      "Exit status: 0 if every frame was read, 1 if one could not be, 2 on a usage error.");
+  flags.add_positional("IMAGE", "a file, a folder or a quoted glob (\"shots/*.png\")", c.images);
+  flags.add("scene", "scene file: camera and tag sides; ids not in it are ignored (default: the default scene, "
+            "unless --camera is given)", c.scene, "FILE");
+  flags.add("camera", "OpenCV calibration YAML instead of a scene: every id is accepted, with --side", c.camera, "FILE");
+  flags.add("side", "side of the black square, metres, with --camera", c.side, "M");
+  flags.add("overlay", "draw the detections on the image; with several images, OUT-0000.png, ...", c.overlay, "OUT");
+  flags.add("video", "read a video file", c.video, "FILE");
+  flags.add("live", "read a live camera (cv::VideoCapture index; -1: none)", c.live, "INDEX");
+  flags.add("family", "tag family", c.detector.family, "F");
+  flags.add("decimate", "quad_decimate", c.detector.quad_decimate, "D");
+  flags.add("sigma", "quad_sigma", c.detector.quad_sigma, "S");
+  flags.add("min-margin", "minimum decision margin", c.detector.min_decision_margin, "M");
+  flags.add("max-hamming", "bits corrected, 0-3", c.detector.max_hamming, "H");
+  flags.add("threads", "detector threads", c.detector.nthreads, "N");
+  if (const auto exit = flags.parse(argc, argv)) return exit;
   try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    const int inputs = (c.images.empty() ? 0 : 1) + (c.video.empty() ? 0 : 1) + (c.live >= 0 ? 1 : 0);
+    if (inputs == 0) throw std::invalid_argument("give images, --video FILE or --live INDEX");
+    if (inputs > 1) throw std::invalid_argument("give images, --video or --live, not several");
+    if (!c.scene.empty() && !c.camera.empty()) throw std::invalid_argument("give --scene or --camera, not both");
+    if (!(c.side > 0.0)) throw std::invalid_argument("--side must be > 0");
+    esm::validate(c.detector);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "esm-detect: %s\n(see esm-detect --help)\n", e.what());
+    return 2;
   }
-  if (used != text.size() || text.empty()) throw std::invalid_argument(flag + ": '" + text + "' is not a number");
-  return value;
-}
-
-Config parse(int argc, char** argv) {
-  Config c;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      return argv[++i];
-    };
-    auto number = [&]() { return parse_number(flag, value()); };
-    if (flag == "-h" || flag == "--help") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (flag == "--scene") {
-      c.scene = value();
-    } else if (flag == "--camera") {
-      c.camera = value();
-    } else if (flag == "--side") {
-      c.side = number();
-    } else if (flag == "--overlay") {
-      c.overlay = value();
-    } else if (flag == "--video") {
-      c.video = value();
-    } else if (flag == "--live") {
-      c.live = static_cast<int>(number());
-    } else if (flag == "--family") {
-      c.detector.family = value();
-    } else if (flag == "--decimate") {
-      c.detector.quad_decimate = static_cast<float>(number());
-    } else if (flag == "--sigma") {
-      c.detector.quad_sigma = static_cast<float>(number());
-    } else if (flag == "--min-margin") {
-      c.detector.min_decision_margin = static_cast<float>(number());
-    } else if (flag == "--max-hamming") {
-      c.detector.max_hamming = static_cast<int>(number());
-    } else if (flag == "--threads") {
-      c.detector.nthreads = static_cast<int>(number());
-    } else if (!flag.empty() && flag[0] == '-') {
-      throw std::invalid_argument("unknown option '" + flag + "'");
-    } else {
-      c.images.push_back(flag);
-    }
-  }
-  const int inputs = (c.images.empty() ? 0 : 1) + (c.video.empty() ? 0 : 1) + (c.live >= 0 ? 1 : 0);
-  if (inputs == 0) throw std::invalid_argument("give images, --video FILE or --live INDEX");
-  if (inputs > 1) throw std::invalid_argument("give images, --video or --live, not several");
-  if (!c.scene.empty() && !c.camera.empty()) throw std::invalid_argument("give --scene or --camera, not both");
-  if (!(c.side > 0.0)) throw std::invalid_argument("--side must be > 0");
-  esm::validate(c.detector);
-  return c;
+  return std::nullopt;
 }
 
 std::string overlay_path(const std::string& overlay, int index, bool several) {
@@ -173,12 +123,7 @@ void print(const esm::FrameFeatures& f) {
 
 int main(int argc, char** argv) {
   Config config;
-  try {
-    config = parse(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "esm-detect: %s\n(see esm-detect --help)\n", e.what());
-    return 2;
-  }
+  if (const auto exit = parse(argc, argv, config)) return *exit;
   try {
     std::unique_ptr<esm::VisionPipeline> pipeline;
     if (!config.camera.empty()) {

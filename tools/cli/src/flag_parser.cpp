@@ -56,6 +56,15 @@ void FlagParser::add(std::string name, std::string help, double& target, std::st
              [&target](std::string_view v) { target = parse_number<double>(v); });
 }
 
+void FlagParser::add(std::string name, std::string help, float& target, std::string value_name) {
+  add_custom(std::move(name), std::move(value_name), std::move(help), shown(target),
+             [&target](std::string_view v) { target = parse_number<float>(v); });
+}
+
+void FlagParser::add_positional(std::string value_name, std::string help, std::vector<std::string>& target) {
+  positional_ = Positional{std::move(value_name), std::move(help), &target};
+}
+
 void FlagParser::add(std::string name, std::string help, int& target, std::string value_name) {
   add_custom(std::move(name), std::move(value_name), std::move(help), shown(target),
              [&target](std::string_view v) { target = parse_number<int>(v); });
@@ -127,6 +136,7 @@ std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
     std::string value;
   };
   std::vector<Setting> settings;
+  std::vector<std::string> positionals;
   std::string config_file;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -135,7 +145,11 @@ std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
         print_usage(std::cout);
         return 0;
       }
-      if (!arg.starts_with("--")) throw std::invalid_argument("unexpected argument '" + std::string(arg) + "'");
+      if (!arg.starts_with("--")) {
+        if (!positional_) throw std::invalid_argument("unexpected argument '" + std::string(arg) + "'");
+        positionals.emplace_back(arg);
+        continue;
+      }
       arg.remove_prefix(2);
       std::optional<std::string_view> value;
       if (const auto eq = arg.find('='); eq != std::string_view::npos) {
@@ -160,6 +174,7 @@ std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
     }
     if (!config_file.empty()) apply_file(config_file);
     for (Setting& s : settings) apply(*s.flag, s.value, "");
+    if (positional_) *positional_->target = std::move(positionals);
   } catch (const std::exception& e) {
     std::cerr << program_ << ": " << e.what() << "\n(see " << program_ << " --help)\n";
     return 2;
@@ -168,7 +183,10 @@ std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
 }
 
 void FlagParser::print_usage(std::ostream& out) const {
-  out << "Usage: " << program_ << " [--config FILE] [FLAGS]\n" << summary_ << "\n\nFlags:\n";
+  out << "Usage: " << program_ << " [--config FILE] [FLAGS]" << (positional_ ? " " + positional_->value_name + "..." : "")
+      << "\n" << summary_ << "\n\n";
+  if (positional_) out << std::left << std::setw(30) << "  " + positional_->value_name + "..." << positional_->help << "\n\n";
+  out << "Flags:\n";
   for (const Flag& f : flags_) {
     std::string left = "  --" + f.name + (f.value_name.empty() ? "" : " " + f.value_name);
     out << std::left << std::setw(30) << left << (left.size() >= 30 ? "\n" + std::string(30, ' ') : "") << f.help;

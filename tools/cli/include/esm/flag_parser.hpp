@@ -23,6 +23,7 @@ class FlagParser {
 
   // value_name stands for the value in the usage ("--out DIR"); the default shown is the target's value.
   void add(std::string name, std::string help, double& target, std::string value_name = "X");
+  void add(std::string name, std::string help, float& target, std::string value_name = "X");
   void add(std::string name, std::string help, int& target, std::string value_name = "N");
   void add(std::string name, std::string help, std::int64_t& target, std::string value_name = "N");
   void add(std::string name, std::string help, std::string& target, std::string value_name = "S");
@@ -31,6 +32,9 @@ class FlagParser {
   // Any other type: set() throws std::invalid_argument with the reason when the value is bad.
   void add_custom(std::string name, std::string value_name, std::string help, std::string shown_default,
                   std::function<void(std::string_view)> set);
+
+  // The arguments that are not flags, in order ("IMAGE..."). Without it, such an argument is an error.
+  void add_positional(std::string value_name, std::string help, std::vector<std::string>& target);
 
   // nullopt: carry on. Otherwise the exit code: 0 after --help, 2 after a bad flag or file.
   std::optional<int> parse(int argc, const char* const* argv);
@@ -48,6 +52,11 @@ class FlagParser {
 
   std::string program_, summary_;
   std::vector<Flag> flags_;
+  struct Positional {
+    std::string value_name, help;
+    std::vector<std::string>* target = nullptr;
+  };
+  std::optional<Positional> positional_;
 };
 
 // "a,b,c" (commas, spaces or YAML brackets) into exactly N finite numbers; throws std::invalid_argument otherwise.
