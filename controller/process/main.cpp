@@ -80,11 +80,8 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("config-from-log", "LCM log: use its first CONTROLLER_CONFIG (law, gains, desired features, ...)",
             c.config_from_log);
   flags.add("scene", "scene file, for desired features from a pose", c.scene);
-  flags.add_custom("desired-pose", "TX,TY,TZ,RX,RY,RZ", "desired T_world_camera: translation (m), rotation vector (rad)",
-                   "0,0,-1,0,0,0", [&c](std::string_view v) {
-                     const auto a = parse_array<6>(v);
-                     for (int i = 0; i < 6; ++i) c.desired_pose(i) = a[static_cast<std::size_t>(i)];
-                   });
+  flags.add("desired-pose", "desired T_world_camera: translation (m), rotation vector (rad)",
+            std::span<double>(c.desired_pose.data(), 6), "TX,TY,TZ,RX,RY,RZ");
   flags.add("min-points", "fewer matched points command zero", c.min_points);
   flags.add("max-points", "largest features message accepted", c.max_points);
   flags.add("converged-px", "px: the state is converged when every point is closer than this", c.converged_px);

@@ -51,11 +51,8 @@ std::optional<int> parse(int argc, char** argv, SimConfig& c) {
                    "camera pose (CAMERA_POSE). Stops the camera when no twist arrives for --watchdog seconds.");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
   flags.add("scene", "scene file, for the visibility reports", c.scene);
-  flags.add_custom("start", "TX,TY,TZ,RX,RY,RZ", "initial T_world_camera: translation (m), rotation vector (rad)",
-                   "0,0,-1,0,0,0", [&c](std::string_view v) {
-                     const auto a = parse_array<6>(v);
-                     for (int i = 0; i < 6; ++i) c.start(i) = a[static_cast<std::size_t>(i)];
-                   });
+  flags.add("start", "initial T_world_camera: translation (m), rotation vector (rad)", std::span<double>(c.start.data(), 6),
+            "TX,TY,TZ,RX,RY,RZ");
   flags.add("rate", "integration rate, Hz", c.rate);
   flags.add("publish-rate", "CAMERA_POSE rate, Hz", c.publish_rate);
   flags.add("watchdog", "seconds without a twist before the camera stops", c.watchdog);

@@ -163,6 +163,22 @@ TEST(FlagParser, PositionalArgumentsAreCollectedInOrderOnlyWhenDeclared) {
   EXPECT_EQ(strict.parse(2, stray), 2);
 }
 
+TEST(FlagParser, ANumberListFlagTakesExactlyItsCount) {
+  double pose[6] = {0, 0, -1, 0, 0, 0};
+  FlagParser flags("test", "");
+  flags.add("pose", "camera pose", std::span<double>(pose), "TX,TY,TZ,RX,RY,RZ");
+  const char* argv[] = {"test", "--pose", "0.1,0.2,0.3,0,0,1.5"};
+  EXPECT_FALSE(flags.parse(3, argv).has_value());
+  EXPECT_EQ(pose[2], 0.3);
+  EXPECT_EQ(pose[5], 1.5);
+  const char* short_list[] = {"test", "--pose", "1,2,3"};
+  EXPECT_EQ(flags.parse(3, short_list), 2);
+  EXPECT_EQ(pose[0], 0.1);  // a refused value leaves the target as it was
+  std::ostringstream usage;
+  flags.print_usage(usage);
+  EXPECT_NE(usage.str().find("camera pose (default 0,0,-1,0,0,0)"), std::string::npos) << usage.str();
+}
+
 TEST(FlagParser, PosesAreSixNumbers) {
   const auto a = parse_array<6>("0.1, -0.2,1e-3 0 [0] 1.5707963");
   EXPECT_EQ(a[2], 1e-3);

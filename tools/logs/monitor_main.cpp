@@ -114,11 +114,8 @@ int main(int argc, char** argv) {
                         "Watches CAMERA_POSE and CONTROLLER_STATUS and prints a run's summary at the end (timeout,\n"
                         "SIGINT/SIGTERM, or convergence with --until-converged). Exit 0 if converged, 3 if not.");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
-  flags.add_custom("desired-pose", "TX,TY,TZ,RX,RY,RZ", "the goal T_world_camera, for tz", "0,0,-1,0,0,0",
-                   [&c](std::string_view v) {
-                     const auto a = esm::parse_array<6>(v);
-                     for (int i = 0; i < 6; ++i) c.desired_pose(i) = a[static_cast<std::size_t>(i)];
-                   });
+  flags.add("desired-pose", "the goal T_world_camera, for tz", std::span<double>(c.desired_pose.data(), 6),
+            "TX,TY,TZ,RX,RY,RZ");
   flags.add("timeout", "seconds before giving up", c.timeout);
   flags.add_switch("until-converged", "exit as soon as the controller reports convergence", c.until_converged);
   flags.add("summary", "also write the summary to this file", c.summary);

@@ -26,12 +26,8 @@ std::optional<int> parse(int argc, char** argv, Config& c) {
   esm::FlagParser flags("esm-render",
                         "Renders the scene's AprilTags, as its camera sees them from the pose, into an 8-bit grey image.");
   flags.add("scene", "scene file", c.scene, "FILE");
-  flags.add_custom("pose", "TX,TY,TZ,RX,RY,RZ",
-                   "camera in the world, T_world_camera: translation (m), then the rotation vector (rad)",
-                   "0,0,-1,0,0,0: 1 m in front of the default tag", [&c](std::string_view v) {
-                     const auto a = esm::parse_array<6>(v);
-                     c.pose = esm::Vector6d(a.data());
-                   });
+  flags.add("pose", "camera in the world, T_world_camera: translation (m), then the rotation vector (rad); the default is 1 m in front of the default tag",
+            std::span<double>(c.pose.data(), 6), "TX,TY,TZ,RX,RY,RZ");
   flags.add("out", "image to write (any format OpenCV writes: .png, .pgm, ...); required", c.out, "FILE");
   flags.add("supersampling", "samples per pixel along each axis", c.render.supersampling, "K");
   flags.add("noise", "additive Gaussian noise, grey levels", c.render.noise_sigma, "SIGMA");

@@ -61,6 +61,15 @@ void FlagParser::add(std::string name, std::string help, float& target, std::str
              [&target](std::string_view v) { target = parse_number<float>(v); });
 }
 
+void FlagParser::add(std::string name, std::string help, std::span<double> target, std::string value_name) {
+  std::string shown_default;
+  for (const double v : target) shown_default.append(shown_default.empty() ? "" : ",").append(shown(v));
+  add_custom(std::move(name), std::move(value_name), std::move(help), std::move(shown_default), [target](std::string_view v) {
+    const std::vector<double> numbers = parse_numbers(v, target.size());
+    std::copy(numbers.begin(), numbers.end(), target.begin());
+  });
+}
+
 void FlagParser::add_positional(std::string value_name, std::string help, std::vector<std::string>& target) {
   positional_ = Positional{std::move(value_name), std::move(help), &target};
 }

@@ -11,6 +11,7 @@
 #include <functional>
 #include <iosfwd>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,8 @@ class FlagParser {
   void add(std::string name, std::string help, int& target, std::string value_name = "N");
   void add(std::string name, std::string help, std::int64_t& target, std::string value_name = "N");
   void add(std::string name, std::string help, std::string& target, std::string value_name = "S");
+  // Exactly target.size() numbers, "a,b,c" (a pose, say), written into target in place.
+  void add(std::string name, std::string help, std::span<double> target, std::string value_name);
   // A switch: "--name" sets it, "--name=false" or "name: false" in a file clears it.
   void add_switch(std::string name, std::string help, bool& target);
   // Any other type: set() throws std::invalid_argument with the reason when the value is bad.
