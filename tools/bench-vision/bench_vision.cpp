@@ -108,7 +108,7 @@ void BM_FeaturesOnly(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Render)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RawDetect)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeaturesOnly)->Arg(1)->Unit(benchmark::kMicrosecond);
