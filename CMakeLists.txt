@@ -17,6 +17,12 @@ target_compile_options(esm_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
+# Every binary in one folder, and the data files at ../share/esmservo from it, as in an installation
+# (common/include/esm/data_files.hpp finds them there).
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(ESM_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/esmservo)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
@@ -27,11 +33,13 @@ enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(common)
+add_subdirectory(lcmtypes)
 add_subdirectory(math)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(vision)
 add_subdirectory(scene)
-add_subdirectory(lcmtypes)
+add_subdirectory(messages)
 add_subdirectory(tools)
 add_subdirectory(tests)

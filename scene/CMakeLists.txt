@@ -8,3 +8,11 @@ add_library(esm_scene
 target_include_directories(esm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_scene PUBLIC esm_math PRIVATE opencv_core esm_warnings)
 add_subdirectory(tag_family)
+
+# The scenes, where data_files.hpp looks for them beside the binaries (configure_file copies again
+# whenever a scene changes).
+file(GLOB scene_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
+foreach(file IN LISTS scene_files)
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${ESM_BUILD_DATA_DIR}/scenes/${name} COPYONLY)
+endforeach()

@@ -16,7 +16,5 @@ target_link_libraries(esm_controller_loop PUBLIC esm_control esm_scene esm_lcmty
 add_executable(esm-controller main.cpp)
 add_executable(esm-teach teach_main.cpp)
 foreach(exe esm-controller esm-teach)
-  target_compile_definitions(${exe} PRIVATE ESM_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scene/scenes/default.yaml")
-  target_link_libraries(${exe} PRIVATE esm_controller_loop esm_cli Threads::Threads esm_warnings)
-  set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+  target_link_libraries(${exe} PRIVATE esm_controller_loop esm_common esm_messages Threads::Threads esm_warnings)
 endforeach()

@@ -20,6 +20,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "esm/data_files.hpp"
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
 #include "esm/controller_status_t.hpp"
@@ -47,7 +48,7 @@ struct ProcessConfig {
   bool no_saturation = false;
   std::string desired_file;    // teach file; empty = from the scene and desired pose
   std::string config_from_log; // an LCM log: run with its first CONTROLLER_CONFIG instead of the flags
-  std::string scene = ESM_DEFAULT_SCENE;
+  std::string scene = default_scene_path().string();
   Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
   int min_points = 4, max_points = 64;
   double converged_px = 0.5;

@@ -9,6 +9,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "esm/data_files.hpp"
 #include "esm/camera_kinematics.hpp"
 #include "esm/camera_pose_t.hpp"
 #include "esm/flag_parser.hpp"
@@ -24,7 +25,7 @@ namespace {
 
 struct SimConfig {
   std::string lcm_url = default_lcm_url();
-  std::string scene = ESM_DEFAULT_SCENE;
+  std::string scene = default_scene_path().string();
   Vector6d start = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
   double rate = 1000.0;          // Hz, integration
   double publish_rate = 200.0;   // Hz, CAMERA_POSE

@@ -3,18 +3,17 @@
 # the real processes over real LCM, each on its own multicast port.
 esm_add_test(test_system_units
   SOURCES controller_core_test.cpp latest_value_test.cpp messages_test.cpp camera_kinematics_test.cpp
-  LIBS esm_controller_loop esm_sim esm_cli Threads::Threads
+  LIBS esm_controller_loop esm_sim esm_common esm_messages Threads::Threads
   LABELS unit)
 # Its own binary: it counts every allocation of the process.
 esm_add_test(test_controller_allocation
   SOURCES controller_allocation_test.cpp
-  LIBS esm_controller_loop esm_test_allocation_counter
+  LIBS esm_controller_loop esm_common esm_test_allocation_counter
   LABELS unit)
 
 # End to end: the real processes over real LCM, each test on its own udpm port.
 add_executable(esm-log-tamper-config tamper_config.cpp)
 target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
-set_target_properties(esm-log-tamper-config PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(system_tests

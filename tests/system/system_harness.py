@@ -28,7 +28,7 @@ class System:
     """The processes of one test, all on udpm port `port` so that tests can run in parallel."""
 
     def __init__(self, build, port, name):
-        self.tools = Path(build) / "tools"
+        self.tools = Path(build) / "bin"
         self.url = f"udpm://239.255.76.67:{port}?ttl=0"
         self.dir = Path(build) / "tests" / "system" / "runs" / name
         self.dir.mkdir(parents=True, exist_ok=True)

@@ -4,6 +4,5 @@ find_package(benchmark REQUIRED)
 find_package(apriltag REQUIRED)
 
 add_executable(esm-bench-vision bench_vision.cpp)
-target_link_libraries(esm-bench-vision PRIVATE esm_render esm_vision esm_scene apriltag::apriltag
+target_link_libraries(esm-bench-vision PRIVATE esm_render esm_vision esm_scene esm_common apriltag::apriltag
   benchmark::benchmark_main esm_warnings)
-target_compile_definitions(esm-bench-vision PRIVATE ESM_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scene/scenes/default.yaml")

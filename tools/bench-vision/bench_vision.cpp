@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "esm/data_files.hpp"
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
 #include "esm/vision_pipeline.hpp"
@@ -17,7 +18,7 @@
 namespace {
 
 const esm::Scene& scene() {
-  static const esm::Scene s = esm::load_scene(ESM_DEFAULT_SCENE);
+  static const esm::Scene s = esm::load_scene(esm::default_scene_path().string());
   return s;
 }
 

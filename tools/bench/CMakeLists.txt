@@ -4,4 +4,3 @@ find_package(benchmark REQUIRED)
 
 add_executable(esm-bench control_laws_bench.cpp)
 target_link_libraries(esm-bench PRIVATE esm_control benchmark::benchmark esm_warnings)
-set_target_properties(esm-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)

@@ -18,5 +18,4 @@ add_executable(esm-experiment
   cli/ibvs_command.cpp
   cli/sweep_command.cpp
   cli/convergence_command.cpp)
-target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_cli esm_warnings)
-set_target_properties(esm-experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_common esm_messages esm_warnings)

@@ -65,7 +65,7 @@ def parse_args(argv):
     p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
     p.add_argument("--summary", help="also write the summary to this file")
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
-                   help="build folder holding tools/esm-* (default ESM_BUILD_DIR or build/)")
+                   help="build folder holding bin/esm-* (default ESM_BUILD_DIR or build/)")
     p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
     args = p.parse_args(argv)
     scenario = read_scenario(args.scenario)
@@ -84,7 +84,7 @@ def parse_args(argv):
 class Run:
     def __init__(self, args):
         self.args = args
-        self.bin = Path(args.build) / "tools"
+        self.bin = Path(args.build) / "bin"
         self.procs = []  # (name, Popen), in start order
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         self.log = Path(args.log) if args.log else Path(args.log_dir) / f"{stamp}.lcmlog"

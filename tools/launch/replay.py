@@ -46,7 +46,7 @@ def main(argv):
     a = p.parse_args(argv)
     if not Path(a.log).exists():
         sys.exit(f"replay: no such log '{a.log}'")
-    tools = Path(a.build) / "tools"
+    tools = Path(a.build) / "bin"
     run = Run(argparse.Namespace(log=a.out, log_dir=str(ROOT / "logs"), quiet=True, build=a.build))
     if not a.out:
         run.log = run.log.with_name(f"replay-{run.stamp}.lcmlog")

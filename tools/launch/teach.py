@@ -23,7 +23,7 @@ def main(argv):
     a = p.parse_args(argv)
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     run = Run(argparse.Namespace(log=str(Path(a.out).with_suffix(".lcmlog")), log_dir=None, quiet=True, build=a.build))
-    tools = Path(a.build) / "tools"
+    tools = Path(a.build) / "bin"
     try:
         run.start("sim", [str(tools / "esm-sim"), "--lcm-url", a.lcm_url, "--scene", a.scene, "--start", a.pose])
         run.start("vision", [str(tools / "esm-vision"), "--lcm-url", a.lcm_url, "--scene", a.scene])

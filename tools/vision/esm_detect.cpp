@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "esm/data_files.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/image_files_source.hpp"
 #include "esm/video_capture_source.hpp"
@@ -133,7 +134,7 @@ int main(int argc, char** argv) {
                                                        config.detector);
     } else {
       pipeline = std::make_unique<esm::VisionPipeline>(
-          esm::load_scene(config.scene.empty() ? ESM_DEFAULT_SCENE : config.scene), config.detector);
+          esm::load_scene(config.scene.empty() ? esm::default_scene_path().string() : config.scene), config.detector);
     }
     std::unique_ptr<esm::ImageSource> source;
     bool several = true;

@@ -9,6 +9,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "esm/data_files.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
@@ -16,7 +17,7 @@
 namespace {
 
 struct Config {
-  std::string scene = ESM_DEFAULT_SCENE;
+  std::string scene = esm::default_scene_path().string();
   esm::Vector6d pose = (esm::Vector6d() << 0, 0, -1, 0, 0, 0).finished();
   std::string out;
   esm::RenderOptions render;

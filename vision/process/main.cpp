@@ -12,6 +12,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "esm/data_files.hpp"
 #include "esm/camera_pose_t.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/image_files_source.hpp"
@@ -30,7 +31,7 @@ namespace {
 struct VisionConfig {
   std::string lcm_url = default_lcm_url();
   std::string source = "render";  // render | lcm | files | video | camera
-  std::string scene = ESM_DEFAULT_SCENE;
+  std::string scene = default_scene_path().string();
   std::string input;              // files: a file, folder or glob; video: a path; camera: an index
   double rate = 30.0;             // Hz: camera rate for render, files and video; 0 = as fast as possible
   int camera_id = 0;

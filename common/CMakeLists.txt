@@ -1,0 +1,10 @@
+# esm_common: what every process shares, below everything else: the flag parser, the clocks and the
+# fixed-rate schedule, clean stops on SIGINT/SIGTERM, and the lock-free latest-value hand-off.
+# The standard library and POSIX only.
+add_library(esm_common
+  src/flag_parser.cpp
+  src/process_clock.cpp
+  src/stop_signal.cpp
+  src/data_files.cpp)
+target_include_directories(esm_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(esm_common PRIVATE esm_warnings)

@@ -1,0 +1,16 @@
+#pragma once
+// The LCM channels of the system, written once. Every process takes these as the defaults of its
+// --*-channel flags; a hardware driver that speaks the same channels replaces a process.
+
+#include <string_view>
+
+namespace esm::channel {
+
+inline constexpr std::string_view kFeatures = "FEATURES";                   // vision -> controller
+inline constexpr std::string_view kTwist = "TWIST";                         // controller -> robot driver
+inline constexpr std::string_view kCameraPose = "CAMERA_POSE";              // robot driver -> vision (render)
+inline constexpr std::string_view kImage = "IMAGE";                         // camera -> vision, and logs
+inline constexpr std::string_view kControllerStatus = "CONTROLLER_STATUS";  // controller -> monitors
+inline constexpr std::string_view kControllerConfig = "CONTROLLER_CONFIG";  // controller -> logs (replay)
+
+}  // namespace esm::channel
