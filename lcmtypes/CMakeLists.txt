@@ -29,6 +29,21 @@ add_dependencies(esm_lcmtypes esm_lcmtypes_cpp)
 # has inlined decode() into our code, reports it there despite the SYSTEM include.
 target_compile_options(esm_lcmtypes INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
+# Python types for every script of the project (tools/py/esmpy puts their folder on sys.path), in
+# ${PROJECT_BINARY_DIR}/python/esm.
+set(python_dir ${PROJECT_BINARY_DIR}/python)
+set(python_sources ${python_dir}/esm/__init__.py)
+foreach(type IN LISTS ESM_LCM_TYPES)
+  list(APPEND python_sources ${python_dir}/esm/${type}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${python_sources}
+  COMMAND ${LCM_GEN} --python --ppath ${python_dir} ${lcm_files}
+  DEPENDS ${lcm_files}
+  COMMENT "lcm-gen: Python types of package esm"
+  VERBATIM)
+add_custom_target(esm_lcmtypes_python ALL DEPENDS ${python_sources})
+
 # Java types for lcm-spy and lcm-logplayer-gui, only where a JDK and liblcm-java are installed.
 find_package(Java QUIET COMPONENTS Development)
 set(LCM_JAR /usr/share/java/lcm.jar)
