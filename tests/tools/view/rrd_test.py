@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""The recording of a demo log, read back with Rerun's own CLI from the same installation: `rerun rrd
+verify` accepts it, and `rerun rrd print` shows the image, corner, pose and time-series entities with
+one sample per message of their channel, on the log's own receive times. The same log without its
+images gives one re-rendered image per FEATURES message."""
+import re
+import subprocess
+import sys
+from collections import Counter, defaultdict
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from viewer_test_support import ROOT, check, rerun_environment, run  # noqa: E402
+
+CHUNK = re.compile(r"with (\d+) rows .* - (/\S+) - data columns: \[(.*)\]")
+
+
+def view(a, log, rrd):
+    subprocess.run([sys.executable, str(ROOT / "tools" / "view" / "view.py"), str(log), "--save", str(rrd),
+                    "--build", str(a.build)], check=True, timeout=60)
+
+
+def rrd(a, *args):
+    out = subprocess.run([str(a.build / "venv" / "bin" / "rerun"), "rrd", *args], env=rerun_environment(a.build),
+                         capture_output=True, text=True, timeout=60)
+    return out.returncode, out.stdout + out.stderr
+
+
+def rows_by_entity(text):
+    """(entity, archetype) -> rows, over every chunk that `rerun rrd print` lists."""
+    rows = Counter()
+    for n, entity, columns in CHUNK.findall(text):
+        for archetype in {c.split(":")[0] for c in columns.split()}:
+            rows[(entity, archetype)] += int(n)
+    return rows
+
+
+def table(text, entity):
+    """The rows of an entity's chunks in `rerun rrd print -vvv`, as dicts of column name -> cell text."""
+    rows, header = [], None
+    inside = False
+    for line in text.splitlines():
+        if line.startswith("Chunk("):
+            inside = f" - {entity} - " in line
+            header = None
+            continue
+        if not inside or "┆" not in line:
+            continue
+        cells = [c.strip(" │") for c in line.split("┆")]
+        if header is None and cells[0] == "RowId":
+            header = cells
+        elif header and cells[0].startswith("row_"):
+            rows.append(dict(zip(header, cells)))
+    return rows
+
+
+def microseconds(text):
+    """Rerun's printed timestamp (2026-12-12T22:23:16.229065, trailing zeros dropped) in us since the epoch."""
+    from datetime import datetime, timezone
+    whole, _, fraction = text.partition(".")
+    seconds = datetime.strptime(whole, "%Y-%m-%dT%H:%M:%S").replace(tzinfo=timezone.utc).timestamp()
+    return int(seconds) * 1_000_000 + int((fraction + "000000000")[:9]) // 1000
+
+
+def channel_counts(log):
+    import lcm
+    events = lcm.EventLog(str(log), "r")
+    counts = Counter(e.channel for e in events)
+    events.close()
+    return counts
+
+
+def status_messages(a, log):
+    from esmpy import lcm_log
+    return [(t, m) for t, channel, m in lcm_log.read_log(log) if channel == "CONTROLLER_STATUS"]
+
+
+def test(a):
+    out = a.build / "tests" / "tools" / "view"
+    out.mkdir(parents=True, exist_ok=True)
+    logged, rendered = out / "logged_images.rrd", out / "rendered_images.rrd"
+    view(a, a.demo.log, logged)
+    view(a, a.demo.log_without_images, rendered)
+    counts = channel_counts(a.demo.log)
+    print("log:", dict(counts))
+    for path in (logged, rendered):
+        code, text = rrd(a, "verify", str(path))
+        check(code == 0, f"rerun rrd verify accepts {path.name}: {text.strip().splitlines()[-1]}")
+
+    code, text = rrd(a, "print", str(logged))
+    check(code == 0, "rerun rrd print reads the recording")
+    rows = rows_by_entity(text)
+    expected = {
+        ("/world/camera/image", "EncodedImage"): counts["IMAGE"],
+        ("/world/camera/image/detected", "Points2D"): counts["FEATURES"],
+        ("/world/camera/image/error", "Arrows2D"): counts["FEATURES"],
+        ("/world/camera/image/desired", "Points2D"): counts["CONTROLLER_CONFIG"],
+        ("/world/camera", "Transform3D"): counts["CAMERA_POSE"],
+        ("/world/desired_camera", "Transform3D"): counts["CONTROLLER_CONFIG"],
+        ("/plots/error_px/max", "Scalars"): counts["CONTROLLER_STATUS"],
+        ("/plots/error_px/rms", "Scalars"): counts["CONTROLLER_STATUS"],
+        ("/plots/controller/state", "Scalars"): counts["CONTROLLER_STATUS"],
+        ("/plots/controller/deadline_misses", "Scalars"): counts["CONTROLLER_STATUS"],
+    }
+    for axis in ("v_x", "v_y", "v_z"):
+        expected[(f"/plots/twist/linear/{axis}", "Scalars")] = counts["TWIST"]
+    for axis in ("omega_x", "omega_y", "omega_z"):
+        expected[(f"/plots/twist/angular/{axis}", "Scalars")] = counts["TWIST"]
+    for key, n in expected.items():
+        check(n > 0 and rows[key] == n, f"{key[0]} holds {rows[key]} {key[1]} rows, one per message ({n})")
+    check(rows[("/world/tags/tag_0", "LineStrips3D")] == 1, "the scene's tag 0 is drawn once (static)")
+    check(rows[("/world/camera_path", "LineStrips3D")] > 0, "the camera path is drawn")
+
+    # On the log's own time: each error sample sits at its message's receive time in the log.
+    code, verbose = rrd(a, "print", "-vvv", str(logged))
+    samples = [r for r in table(verbose, "/plots/error_px/max") if "Scalars:scalars" in r]
+    statuses = status_messages(a, a.demo.log)
+    logged_us = sorted(microseconds(r["receive_time"]) for r in samples)
+    check(logged_us == [t for t, _ in statuses],
+          f"the {len(samples)} error samples are at their messages' receive times in the log, to the microsecond")
+    values = [float(r["Scalars:scalars"].strip("[]")) for r in sorted(samples, key=lambda r: microseconds(r["receive_time"]))]
+    check(all(abs(v - m.error_px_max) <= 1e-9 * max(1.0, m.error_px_max) for v, (_, m) in zip(values, statuses)),
+          "each error sample holds its message's error_px_max")
+
+    code, text = rrd(a, "print", str(rendered))
+    rows = rows_by_entity(text)
+    n = channel_counts(a.demo.log_without_images)["FEATURES"]
+    check(rows[("/world/camera/image", "EncodedImage")] == n,
+          f"without logged images, one image is re-rendered per FEATURES message ({rows[('/world/camera/image', 'EncodedImage')]} of {n})")
+
+
+if __name__ == "__main__":
+    run(test)

@@ -1,0 +1,203 @@
+"""Turns the system's LCM messages into Rerun entities, one message at a time, for a log or a live run.
+
+Every row carries two timelines: `receive_time`, the logger's receive time (the viewer's, live), which
+lines all channels up on one clock, and `sender_time`, the message's own utime (docs/viewer.md).
+
+Entities (what the panels of view.py show):
+  world/tags/tag_<id>            the scene's tags: outline and corners (static)
+  world/camera                   T_world_camera, one row per CAMERA_POSE
+  world/camera/image             the camera's pinhole (a frustum in 3-D) and its image: IMAGE, or
+                                 re-rendered from the pose a FEATURES message was taken at
+  world/camera/image/detected    the detected corners, one row per FEATURES, coloured by tag
+  world/camera/image/desired     the desired corners, one row per CONTROLLER_CONFIG
+  world/camera/image/error       arrows from each detected corner to its desired place
+  world/camera_path              the camera's path so far (a line strip, at most 10 updates a second)
+  world/desired_camera           the desired camera pose, fitted to the desired features' 3-D points
+  world/arm                      the flange path from JOINT_STATE, when a log has it
+  plots/error_px/{max,rms}       CONTROLLER_STATUS pixel errors
+  plots/twist/linear/{v_x,..}    TWIST, m/s, camera frame;  plots/twist/angular/{omega_x,..} rad/s
+  plots/controller/{state,deadline_misses,points_used}, plots/latency/<field> (fields with 'latency')
+  controller/state               the state as a state timeline; log/controller its changes in words
+"""
+from collections import OrderedDict
+
+import numpy as np
+import rerun as rr
+
+from pose_math import fit_pose, quaternion_xyzw, rotation_from_quaternion
+
+# The same colours as esm-video's tag_colour (tools/video/frame_painter.cpp), in RGB.
+TAG_COLOURS = [(255, 0, 0), (0, 200, 0), (0, 80, 255), (255, 200, 0), (255, 0, 255), (0, 255, 255)]
+STATES = ["waiting", "servoing", "converged", "stale", "fault"]
+PATH_UPDATE_US = 100_000
+
+
+def tag_colour(tag_id):
+    return TAG_COLOURS[tag_id % len(TAG_COLOURS)]
+
+
+class RunRecorder:
+    def __init__(self, scene, renderer=None, jpeg_quality=85):
+        """scene: esm-render-poses' description; renderer: a SceneClient when images must be re-rendered."""
+        self.scene = scene
+        self.renderer = renderer
+        self.jpeg_quality = jpeg_quality
+        self.desired = {}            # (tag_id, corner) -> (u, v)
+        self.poses = OrderedDict()   # utime -> (position, quaternion wxyz), recent ones, for re-rendering
+        self.path = []
+        self.path_logged_us = None
+        self.state = None
+        self.flange_path = []
+        self.counts = {}
+        self._log_static()
+
+    # -- static parts -----------------------------------------------------------------------------
+    def _log_static(self):
+        s = self.scene
+        rr.log("world", rr.ViewCoordinates.RDF, static=True)  # the scene's frames: x right, y down, z ahead
+        for tag in s["tags"]:
+            corners = np.array(tag["corners_world"])
+            colour = tag_colour(tag["id"])
+            rr.log(f"world/tags/tag_{tag['id']}", rr.LineStrips3D([np.vstack([corners, corners[:1]])], colors=[colour],
+                                                                 radii=[0.003]), static=True)
+            rr.log(f"world/tags/tag_{tag['id']}/corners",
+                   rr.Points3D(corners, colors=[colour], radii=[0.008],
+                               labels=[f"{tag['id']}.{c}" for c in range(4)]), static=True)
+        K = [[s["fx"], 0, s["cx"]], [0, s["fy"], s["cy"]], [0, 0, 1]]
+        for path in ("world/camera/image", "world/desired_camera/image"):
+            rr.log(path, rr.Pinhole(image_from_camera=K, resolution=[s["width"], s["height"]],
+                                    camera_xyz=rr.ViewCoordinates.RDF, image_plane_distance=0.15), static=True)
+        rr.log("world/desired_camera/image", rr.Pinhole.from_fields(color=[80, 200, 80]), static=True)
+        for name, colour in (("max", (220, 40, 40)), ("rms", (40, 120, 220))):
+            rr.log(f"plots/error_px/{name}", rr.SeriesLines(colors=[colour], names=[f"{name} (px)"]), static=True)
+        for group, names in (("linear", ("v_x", "v_y", "v_z")), ("angular", ("omega_x", "omega_y", "omega_z"))):
+            for name, colour in zip(names, ((220, 40, 40), (40, 160, 40), (40, 80, 220))):
+                rr.log(f"plots/twist/{group}/{name}", rr.SeriesLines(colors=[colour], names=[name]), static=True)
+
+    # -- one message ------------------------------------------------------------------------------
+    def on_message(self, log_us, channel, msg):
+        handler = getattr(self, "_" + type(msg).__name__, None)
+        if handler is None:
+            return
+        rr.set_time("receive_time", timestamp=np.datetime64(log_us, "us"))
+        if hasattr(msg, "utime"):
+            rr.set_time("sender_time", timestamp=np.datetime64(msg.utime, "us"))
+        self.counts[channel] = self.counts.get(channel, 0) + 1
+        handler(log_us, msg)
+
+    def _camera_pose_t(self, log_us, m):
+        q = np.array(m.orientation, float)
+        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(m.position)) and np.linalg.norm(q) > 0.5):
+            return
+        q /= np.linalg.norm(q)
+        rr.log("world/camera", rr.Transform3D(translation=m.position, quaternion=[q[1], q[2], q[3], q[0]]))
+        self.poses[m.utime] = (tuple(m.position), tuple(q))
+        while len(self.poses) > 1000:
+            self.poses.popitem(last=False)
+        self.path.append(m.position)
+        if self.path_logged_us is None or log_us - self.path_logged_us >= PATH_UPDATE_US:
+            rr.log("world/camera_path", rr.LineStrips3D([self.path], colors=[(250, 160, 0)], radii=[0.002]))
+            self.path_logged_us = log_us
+
+    def _image_t(self, log_us, m):
+        formats = {1: (1, None), 2: (3, "RGB"), 3: (3, "BGR")}
+        if m.pixel_format not in formats or m.width <= 0 or m.height <= 0:
+            return
+        channels, order = formats[m.pixel_format]
+        if m.stride < m.width * channels or len(m.data) < m.stride * m.height:
+            return
+        rows = np.frombuffer(m.data, np.uint8)[: m.stride * m.height].reshape(m.height, m.stride)
+        pixels = rows[:, : m.width * channels].reshape(m.height, m.width, channels)
+        if order == "BGR":
+            pixels = pixels[..., ::-1]
+        self._log_image(pixels if channels == 3 else pixels[..., 0])
+
+    def _log_image(self, pixels):
+        image = rr.Image(np.ascontiguousarray(pixels))
+        rr.log("world/camera/image", image.compress(self.jpeg_quality) if self.jpeg_quality else image)
+
+    def _features_t(self, log_us, m):
+        points = [p for p in m.points if np.isfinite(p.u) and np.isfinite(p.v)]
+        uv = np.array([[p.u, p.v] for p in points]).reshape(-1, 2)
+        colours = [tag_colour(p.tag_id) for p in points]
+        rr.log("world/camera/image/detected",
+               rr.Points2D(uv, colors=colours, radii=[4.0], labels=[f"{p.tag_id}.{p.corner}" for p in points]))
+        matched = [(p, self.desired[(p.tag_id, p.corner)]) for p in points if (p.tag_id, p.corner) in self.desired]
+        rr.log("world/camera/image/error",
+               rr.Arrows2D(origins=[[p.u, p.v] for p, _ in matched],
+                           vectors=[[d[0] - p.u, d[1] - p.v] for p, d in matched],
+                           colors=[tag_colour(p.tag_id) for p, _ in matched], radii=[1.0]))
+        if self.renderer is not None:
+            pose = self.poses.get(m.utime) or self._latest_pose_before(m.utime)
+            if pose is not None:
+                self._log_image(self.renderer.render(*pose))
+
+    def _latest_pose_before(self, utime):
+        earlier = [t for t in self.poses if t <= utime]
+        return self.poses[max(earlier)] if earlier else None
+
+    def _controller_config_t(self, log_us, m):
+        self.desired = {(p.tag_id, p.corner): (p.u, p.v) for p in m.desired if np.isfinite(p.u) and np.isfinite(p.v)}
+        keys = sorted(self.desired)
+        rr.log("world/camera/image/desired",
+               rr.Points2D([self.desired[k] for k in keys], colors=[tag_colour(k[0]) for k in keys], radii=[7.0],
+                           labels=[f"{k[0]}.{k[1]}*" for k in keys]))
+        pose = self._desired_pose(m)
+        if pose is not None:
+            R, t = pose
+            rr.log("world/desired_camera", rr.Transform3D(translation=t, quaternion=quaternion_xyzw(R)))
+
+    def _desired_pose(self, m):
+        """The camera pose whose view gives the desired features: their 3-D points z (x, y, 1) in the
+        desired camera frame fitted to the scene's corners."""
+        world = {(t["id"], c): p for t in self.scene["tags"] for c, p in enumerate(t["corners_world"])}
+        pairs = [((p.z * p.x, p.z * p.y, p.z), world[(p.tag_id, p.corner)]) for p in m.desired
+                 if (p.tag_id, p.corner) in world and np.isfinite([p.x, p.y, p.z]).all() and p.z > 0]
+        return fit_pose([a for a, _ in pairs], [b for _, b in pairs]) if len(pairs) >= 3 else None
+
+    def _controller_status_t(self, log_us, m):
+        rr.log("plots/error_px/max", rr.Scalars(m.error_px_max))
+        rr.log("plots/error_px/rms", rr.Scalars(m.error_px_rms))
+        rr.log("plots/controller/state", rr.Scalars(m.state))
+        rr.log("plots/controller/deadline_misses", rr.Scalars(m.deadline_misses))
+        rr.log("plots/controller/points_used", rr.Scalars(m.points_used))
+        for field in m.__slots__:
+            if "latency" in field:
+                rr.log(f"plots/latency/{field}", rr.Scalars(getattr(m, field)))
+        state = STATES[m.state] if 0 <= m.state < len(STATES) else f"state {m.state}"
+        if state != self.state:
+            rr.log("controller/state", rr.StateChange(state=state))
+            rr.log("log/controller", rr.TextLog(f"{m.law}: {state} ({m.message}), error max {m.error_px_max:.2f} px",
+                                                level="WARN" if m.state >= 3 else "INFO"))
+            self.state = state
+
+    def _twist_t(self, log_us, m):
+        for name, value in zip(("v_x", "v_y", "v_z"), m.v):
+            rr.log(f"plots/twist/linear/{name}", rr.Scalars(value))
+        for name, value in zip(("omega_x", "omega_y", "omega_z"), m.omega):
+            rr.log(f"plots/twist/angular/{name}", rr.Scalars(value))
+
+    def _joint_state_t(self, log_us, m):
+        """The arm (another helper's message): joint positions as plots, the flange as a path and a
+        frame, whichever of these fields the message has; anything else is skipped."""
+        positions = getattr(m, "position", None)
+        if positions is not None:
+            for i, q in enumerate(positions):
+                rr.log(f"plots/arm/joint_{i}", rr.Scalars(q))
+        flange = flange_pose(m)
+        if flange is not None:
+            p, R = flange
+            rr.log("world/arm/flange", rr.Transform3D(translation=p, quaternion=quaternion_xyzw(R)))
+            rr.log("world/arm/flange/axes", rr.TransformAxes3D(0.1), static=True)
+            self.flange_path.append(p)
+            rr.log("world/arm/flange_path", rr.LineStrips3D([self.flange_path], colors=[(160, 160, 160)]))
+
+
+def flange_pose(m):
+    """(position, R) of the flange from a joint state's flange_position and flange_orientation (w, x, y, z),
+    or None when the message has no such fields or they are not finite."""
+    p, q = getattr(m, "flange_position", None), getattr(m, "flange_orientation", None)
+    if p is None or q is None or not (np.isfinite(p).all() and np.isfinite(q).all()) or np.linalg.norm(q) < 0.5:
+        return None
+    q = np.asarray(q, float) / np.linalg.norm(q)
+    return np.asarray(p, float), rotation_from_quaternion(*q)
