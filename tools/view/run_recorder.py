@@ -30,6 +30,7 @@ from pose_math import fit_pose, quaternion_xyzw, rotation_from_quaternion
 TAG_COLOURS = [(255, 0, 0), (0, 200, 0), (0, 80, 255), (255, 200, 0), (255, 0, 255), (0, 255, 255)]
 STATES = ["waiting", "servoing", "converged", "stale", "fault"]
 PATH_UPDATE_US = 100_000
+IMAGE_TIMEOUT_US = 1_000_000
 
 
 def tag_colour(tag_id):
@@ -37,10 +38,14 @@ def tag_colour(tag_id):
 
 
 class RunRecorder:
-    def __init__(self, scene, renderer=None, jpeg_quality=85):
-        """scene: esm-render-poses' description; renderer: a SceneClient when images must be re-rendered."""
+    def __init__(self, scene, renderer=None, jpeg_quality=85, render_only_without_images=False):
+        """scene: esm-render-poses' description; renderer: a SceneClient to re-render the camera image
+        for each FEATURES message, always, or (render_only_without_images, live) only while no IMAGE
+        has arrived for a second."""
         self.scene = scene
         self.renderer = renderer
+        self.render_only_without_images = render_only_without_images
+        self.last_image_us = None
         self.jpeg_quality = jpeg_quality
         self.desired = {}            # (tag_id, corner) -> (u, v)
         self.poses = OrderedDict()   # utime -> (position, quaternion wxyz), recent ones, for re-rendering
@@ -111,6 +116,7 @@ class RunRecorder:
         if order == "BGR":
             pixels = pixels[..., ::-1]
         self._log_image(pixels if channels == 3 else pixels[..., 0])
+        self.last_image_us = log_us
 
     def _log_image(self, pixels):
         image = rr.Image(np.ascontiguousarray(pixels))
@@ -127,7 +133,8 @@ class RunRecorder:
                rr.Arrows2D(origins=[[p.u, p.v] for p, _ in matched],
                            vectors=[[d[0] - p.u, d[1] - p.v] for p, d in matched],
                            colors=[tag_colour(p.tag_id) for p, _ in matched], radii=[1.0]))
-        if self.renderer is not None:
+        images_flow = self.last_image_us is not None and log_us - self.last_image_us < IMAGE_TIMEOUT_US
+        if self.renderer is not None and not (self.render_only_without_images and images_flow):
             pose = self.poses.get(m.utime) or self._latest_pose_before(m.utime)
             if pose is not None:
                 self._log_image(self.renderer.render(*pose))

@@ -33,11 +33,11 @@ def parse_args(argv):
     p.add_argument("--lcm-url", default=os.environ.get("LCM_DEFAULT_URL") or DEFAULT_URL)
     p.add_argument("--save", metavar="RRD", help="write the recording to this .rrd file")
     p.add_argument("--web", action="store_true", help="serve the web viewer on localhost and print its URL")
-    p.add_argument("--web-port", type=int, default=9090, help="HTTP port of the web viewer")
-    p.add_argument("--grpc-port", type=int, default=9876, help="port of Rerun's gRPC server (the viewer's data)")
+    p.add_argument("--web-port", type=int, default=9090, help="HTTP port of the web viewer (0: any free port)")
+    p.add_argument("--grpc-port", type=int, default=9876, help="port of Rerun's gRPC server, the viewer's data")
     p.add_argument("--scene", help="scene file, for the tags and re-rendered images (default: the default scene)")
     p.add_argument("--images", choices=["auto", "logged", "render"], default="auto",
-                   help="auto: logged IMAGE if the run has them, else re-rendered from the poses")
+                   help="auto: the IMAGE messages when there are, else re-rendered from the poses")
     p.add_argument("--jpeg-quality", type=int, default=85, help="images stored as JPEG of this quality; 0: raw")
     p.add_argument("--duration", type=float, default=0, help="live: seconds to watch, 0 = until Ctrl-C")
     p.add_argument("--build", default=str(build.build_dir()), help="build folder (default ESM_BUILD_DIR or build/)")
@@ -77,19 +77,22 @@ def blueprint(rrb):
 
 
 def open_sinks(rr, rrb, a):
+    """Where the recording goes; returns the web viewer when --web serves one."""
     rr.init("esmservo", default_blueprint=blueprint(rrb))
     if a.web:
-        server = rr.GrpcServerSink("127.0.0.1", a.grpc_port)
-        sinks = [server] + ([rr.FileSink(a.save)] if a.save else [])
+        from web_viewer import WebViewer
+        web = WebViewer(Path(sys.executable).parent / "rerun", dict(os.environ), a.web_port, a.grpc_port)
+        sinks = [rr.GrpcSink(web.grpc_url)] + ([rr.FileSink(a.save)] if a.save else [])
         rr.set_sinks(*sinks, default_blueprint=blueprint(rrb))
-        rr.serve_web_viewer(web_port=a.web_port, open_browser=False, connect_to=server.uri)
-        print(f"web viewer: http://localhost:{a.web_port}/?url={quote(server.uri, safe='')}", flush=True)
-    elif a.save:
+        print(f"web viewer: {web.url()}", flush=True)
+        return web
+    if a.save:
         rr.save(a.save, default_blueprint=blueprint(rrb))
     else:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
             sys.exit("view: no display for Rerun's native viewer; use --web (browser) or --save FILE.rrd")
         rr.spawn(default_blueprint=blueprint(rrb))
+    return None
 
 
 def replay(a, recorder, decoder):
@@ -117,20 +120,32 @@ def watch(a, recorder, decoder):
     signal.signal(signal.SIGTERM, lambda *_: stop.append(1))
     end = time.monotonic() + a.duration if a.duration > 0 else float("inf")
     print(f"view: watching {a.lcm_url}", file=sys.stderr, flush=True)
+    failures = 0
     while not stop and time.monotonic() < end:
-        bus.handle_timeout(100)
+        try:
+            bus.handle_timeout(100)
+            failures = 0
+        except OSError:
+            # A signal interrupts the wait (the handler runs just after); a broken bus fails every time.
+            failures += 1
+            if failures > 10:
+                raise
     return sum(recorder.counts.values())
 
 
 def open_recording(a):
     """Rerun's own viewer on an .rrd file, native or in the browser."""
     rerun = Path(sys.executable).parent / "rerun"
-    cmd = [str(rerun), a.log]
     if a.web:
-        cmd += ["--web-viewer", "--bind", "127.0.0.1", "--web-viewer-port", str(a.web_port), "--port", str(a.grpc_port)]
-    elif not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        from web_viewer import WebViewer, main_loop_until_signal
+        web = WebViewer(rerun, dict(os.environ), a.web_port, a.grpc_port, recordings=[a.log])
+        print(f"web viewer: {web.url()}", flush=True)
+        main_loop_until_signal()
+        web.close()
+        return 0
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         sys.exit("view: no display for Rerun's native viewer; use --web (browser)")
-    os.execv(cmd[0], cmd)
+    os.execv(str(rerun), [str(rerun), a.log])
 
 
 def main(argv):
@@ -144,37 +159,34 @@ def main(argv):
     from scene_client import SceneClient, describe
 
     binary = build.binary("esm-render-poses", a.build)
-    if a.images == "auto":
-        has_images = a.log and lcm_log.count_channels(a.log).get("IMAGE", 0) > 0
-        a.images = "logged" if (has_images or not a.log) else "render"
-        if not a.log:
-            print("view: live: showing IMAGE messages; add --images render if the run does not publish them",
-                  file=sys.stderr)
-    renderer = SceneClient(binary, a.scene) if a.images == "render" else None
+    live_auto = a.images == "auto" and not a.log
+    if a.images == "auto" and a.log:
+        a.images = "logged" if lcm_log.count_channels(a.log).get("IMAGE", 0) > 0 else "render"
+    renderer = SceneClient(binary, a.scene) if a.images in ("render", "auto") else None
     scene = renderer.scene if renderer else describe(binary, a.scene)
     decoder = lcm_log.Decoder(build.lcm_types(a.build))
-    open_sinks(rr, rrb, a)
-    recorder = RunRecorder(scene, renderer, a.jpeg_quality)
+    web = open_sinks(rr, rrb, a)
+    recorder = RunRecorder(scene, renderer, a.jpeg_quality, render_only_without_images=live_auto)
     try:
         n = replay(a, recorder, decoder) if a.log else watch(a, recorder, decoder)
+        counts = ", ".join(f"{c} {k}" for k, c in sorted(recorder.counts.items()))
+        print(f"view: {n} messages ({counts})", file=sys.stderr)
+        for reason, count in sorted(decoder.refused.items()):
+            if not reason.startswith("LCM_SELF_TEST"):
+                print(f"view: skipped {count}: {reason}", file=sys.stderr)
+        rr.get_global_data_recording().flush(timeout_sec=30)
+        if a.save:
+            print(f"view: wrote {a.save}", file=sys.stderr)
+        if web and a.log:
+            print("view: serving the recording; Ctrl-C to stop", file=sys.stderr, flush=True)
+            from web_viewer import main_loop_until_signal
+            main_loop_until_signal()
     finally:
         if renderer:
             renderer.close()
-    counts = ", ".join(f"{c} {k}" for k, c in sorted(recorder.counts.items()))
-    print(f"view: {n} messages ({counts})", file=sys.stderr)
-    for reason, count in sorted(decoder.refused.items()):
-        if not reason.startswith("LCM_SELF_TEST"):
-            print(f"view: skipped {count}: {reason}", file=sys.stderr)
-    rr.flush() if hasattr(rr, "flush") else None
-    if a.save and not a.web:
         rr.disconnect()
-        print(f"view: wrote {a.save}", file=sys.stderr)
-    if a.web and a.log:
-        print("view: serving the recording; Ctrl-C to stop", file=sys.stderr, flush=True)
-        try:
-            signal.sigwait([signal.SIGINT, signal.SIGTERM])
-        except KeyboardInterrupt:
-            pass
+        if web:
+            web.close()
     return 0
 
 
