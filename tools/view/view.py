@@ -57,21 +57,28 @@ def with_receive_buffer(url):
 
 
 def blueprint(rrb):
+    """The layout a person watching a servoing run expects: what the camera sees beside where it is,
+    the error and the twist over time beside them, the controller's bookkeeping one tab away."""
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(
                 rrb.Spatial2DView(origin="world/camera/image", name="Camera: detected (dots), desired (rings), error"),
-                rrb.Spatial3DView(origin="world", name="World: tags, camera, path, desired camera"),
+                rrb.Spatial3DView(origin="world", name="World: tags, camera and its path, desired camera (green)"),
                 row_shares=[1, 1]),
             rrb.Vertical(
                 rrb.TimeSeriesView(origin="plots/error_px", name="Pixel error (px)"),
                 rrb.TimeSeriesView(origin="plots/twist/linear", name="Twist, linear (m/s, camera frame)"),
                 rrb.TimeSeriesView(origin="plots/twist/angular", name="Twist, angular (rad/s, camera frame)"),
-                rrb.StateTimelineView(origin="controller", name="Controller state"),
-                rrb.TimeSeriesView(origin="plots/controller", name="State, deadline misses, points used"),
-                rrb.TimeSeriesView(origin="plots/latency", name="Latency (s)"),
-                rrb.TextLogView(origin="log", name="Controller log")),
+                rrb.Tabs(
+                    rrb.StateTimelineView(origin="controller", name="Controller state"),
+                    rrb.TimeSeriesView(origin="plots/controller", name="State, deadline misses, points used"),
+                    rrb.TimeSeriesView(origin="plots/latency", name="Latency (s)"),
+                    rrb.TimeSeriesView(origin="plots/arm", name="Arm joints (rad)"),
+                    rrb.TextLogView(origin="log", name="Controller log")),
+                row_shares=[3, 2, 2, 2]),
             column_shares=[3, 2]),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
         rrb.TimePanel(timeline="receive_time"),
         collapse_panels=False)
 
@@ -81,7 +88,7 @@ def open_sinks(rr, rrb, a):
     rr.init("esmservo", default_blueprint=blueprint(rrb))
     if a.web:
         from web_viewer import WebViewer
-        web = WebViewer(Path(sys.executable).parent / "rerun", dict(os.environ), a.web_port, a.grpc_port)
+        web = WebViewer(dict(os.environ), a.web_port, a.grpc_port)
         sinks = [rr.GrpcSink(web.grpc_url)] + ([rr.FileSink(a.save)] if a.save else [])
         rr.set_sinks(*sinks, default_blueprint=blueprint(rrb))
         print(f"web viewer: {web.url()}", flush=True)
@@ -138,7 +145,7 @@ def open_recording(a):
     rerun = Path(sys.executable).parent / "rerun"
     if a.web:
         from web_viewer import WebViewer, main_loop_until_signal
-        web = WebViewer(rerun, dict(os.environ), a.web_port, a.grpc_port, recordings=[a.log])
+        web = WebViewer(dict(os.environ), a.web_port, a.grpc_port, recordings=[a.log])
         print(f"web viewer: {web.url()}", flush=True)
         main_loop_until_signal()
         web.close()

@@ -8,7 +8,9 @@ through a small gate on 127.0.0.1 that forwards every request to the `rerun --se
 (itself bound to 127.0.0.1) and edits the page on the way: the Google font links are removed (the
 page falls back to its own fonts), and a guard installed before the viewer's code answers every
 request to another host locally, so nothing leaves the browser. docs/viewer.md says the same."""
+import ctypes
 import re
+import signal
 import socket
 import subprocess
 import sys
@@ -17,6 +19,7 @@ import time
 import urllib.error
 import urllib.request
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
 
 ANALYTICS_HOST = "tel.rerun.io"
 # Runs before re_viewer.js; the wasm's HTTP client calls window.fetch. Requests to this page's own
@@ -60,16 +63,30 @@ def edit_page(html):
     return html.replace(marker, FETCH_GUARD + marker, 1)
 
 
+def rerun_binary():
+    """The rerun executable itself: the venv's bin/rerun is a Python wrapper that would outlive a
+    signal sent to it, leaving the server running."""
+    import rerun_cli
+    return Path(rerun_cli.__file__).parent / "rerun"
+
+
+def die_with_parent():
+    """In the child, before exec: the kernel stops the server when the viewer dies, however it dies."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    PR_SET_PDEATHSIG = 1
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
 class WebViewer:
     """`rerun --serve-web` on 127.0.0.1 behind the gate. url() is what the user opens."""
 
-    def __init__(self, rerun, env, web_port, grpc_port, recordings=()):
+    def __init__(self, env, web_port, grpc_port, recordings=()):
         self.grpc_url = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
         inner = free_port()
         self.server = subprocess.Popen(
-            [str(rerun), "--serve-web", "--bind", "127.0.0.1", "--port", str(grpc_port),
+            [str(rerun_binary()), "--serve-web", "--bind", "127.0.0.1", "--port", str(grpc_port),
              "--web-viewer-port", str(inner), *map(str, recordings)],
-            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=die_with_parent)
         self.inner = f"http://127.0.0.1:{inner}"
         self._wait_for(self.inner, timeout=20)
         self.gate = ThreadingHTTPServer(("127.0.0.1", web_port), self._handler())
@@ -132,7 +149,6 @@ class WebViewer:
 
 
 def main_loop_until_signal():
-    import signal
     try:
         signal.sigwait([signal.SIGINT, signal.SIGTERM])
     except KeyboardInterrupt:
