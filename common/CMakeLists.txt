@@ -5,6 +5,7 @@ add_library(esm_common
   src/flag_parser.cpp
   src/process_clock.cpp
   src/stop_signal.cpp
-  src/data_files.cpp)
+  src/data_files.cpp
+  src/rate_limited_log.cpp)
 target_include_directories(esm_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(esm_common PRIVATE esm_warnings)

@@ -19,10 +19,20 @@ add_custom_command(
   DEPENDS ${lcm_files}
   COMMENT "lcm-gen: C++ types of package esm"
   VERBATIM)
-add_custom_target(esm_lcmtypes_cpp DEPENDS ${cpp_headers})
+# The wire layout of every type, from the same .lcm files, for the checks of messages/safe_decode.hpp.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(wire_layout ${CMAKE_CURRENT_BINARY_DIR}/esm/wire_layout.hpp)
+add_custom_command(
+  OUTPUT ${wire_layout}
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/wire_layout.py --out ${wire_layout} ${lcm_files}
+  DEPENDS ${lcm_files} ${CMAKE_CURRENT_SOURCE_DIR}/wire_layout.py
+  COMMENT "wire_layout.py: field layouts of package esm"
+  VERBATIM)
+add_custom_target(esm_lcmtypes_cpp DEPENDS ${cpp_headers} ${wire_layout})
 
 add_library(esm_lcmtypes INTERFACE)
-target_include_directories(esm_lcmtypes SYSTEM INTERFACE ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(esm_lcmtypes SYSTEM INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(esm_lcmtypes INTERFACE PkgConfig::LCM)
 add_dependencies(esm_lcmtypes esm_lcmtypes_cpp)
 # lcm-gen's decode() reads its hash into an uninitialised local that the decoder fills; GCC, once it

@@ -2,6 +2,7 @@
 add_library(esm_math
   src/se3.cpp
   src/camera.cpp
-  src/point_features.cpp)
+  src/point_features.cpp
+  src/feature_point.cpp)
 target_include_directories(esm_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_math PUBLIC Eigen3::Eigen PRIVATE esm_warnings)

@@ -4,14 +4,12 @@
 # No dependency on the simulator or vision: a hardware camera and robot drive it through the channels.
 add_library(esm_controller_loop
   src/feature_frame.cpp
-  src/features_message.cpp
   src/desired_features.cpp
   src/controller_config.cpp
   src/controller_core.cpp
-  src/controller_messages.cpp
   src/loop_statistics.cpp)
 target_include_directories(esm_controller_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(esm_controller_loop PUBLIC esm_control esm_scene esm_lcmtypes PRIVATE esm_warnings)
+target_link_libraries(esm_controller_loop PUBLIC esm_control esm_scene PRIVATE esm_warnings)
 
 add_executable(esm-controller main.cpp)
 add_executable(esm-teach teach_main.cpp)

@@ -21,15 +21,18 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "esm/data_files.hpp"
+#include "esm/channels.hpp"
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
-#include "esm/controller_status_t.hpp"
 #include "esm/features_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/latest_value.hpp"
 #include "esm/lcm_url.hpp"
+#include "esm/log_reader.hpp"
 #include "esm/loop_statistics.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/publisher.hpp"
+#include "esm/receiver.hpp"
 #include "esm/stop_signal.hpp"
 
 namespace esm {
@@ -53,8 +56,8 @@ struct ProcessConfig {
   int min_points = 4, max_points = 64;
   double converged_px = 0.5;
   int converged_frames = 10;
-  std::string features_channel = "FEATURES", twist_channel = "TWIST";
-  std::string status_channel = "CONTROLLER_STATUS", config_channel = "CONTROLLER_CONFIG";
+  std::string features_channel{channel::kFeatures}, twist_channel{channel::kTwist};
+  std::string status_channel{channel::kControllerStatus}, config_channel{channel::kControllerConfig};
   bool realtime = false;
   int priority = 80;
   double duration = 0.0;
@@ -111,13 +114,13 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
 }
 
 ControllerConfig logged_config(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("cannot read the LCM log '" + path + "'");
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
+  std::optional<controller_config_t> found;
+  for_each_event(path, [&found](const LogEvent& event) {
     controller_config_t msg;
-    if (e->datalen >= 8 && msg.decode(e->data, 0, e->datalen) >= 0) return config_from_message(msg);
-  }
-  throw std::runtime_error("no CONTROLLER_CONFIG message in '" + path + "'");
+    if (!found && decode_as(event, msg)) found = std::move(msg);
+  });
+  if (!found) throw std::runtime_error("no CONTROLLER_CONFIG message in '" + path + "'");
+  return config_from_message(*found);
 }
 
 // The one place where flags become the controller's configuration.
@@ -143,19 +146,6 @@ ControllerConfig controller_config(const ProcessConfig& c) {
   return config;
 }
 
-class FeatureInput {
- public:
-  FeatureInput(LatestValue<FeatureFrame>& latest, int max_points) : latest_(latest), max_points_(max_points) {}
-  void on_features(const lcm::ReceiveBuffer*, const std::string&, const features_t* msg) {
-    frame_from_message(*msg, monotonic_ns(), max_points_, latest_.write_slot());
-    latest_.publish();
-  }
-
- private:
-  LatestValue<FeatureFrame>& latest_;
-  int max_points_;
-};
-
 void go_realtime(int priority) {
   const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
   if (!locked) {
@@ -171,20 +161,6 @@ void go_realtime(int priority) {
   }
   if (locked && err == 0) std::cerr << "esm-controller: loop at SCHED_FIFO priority " << priority << ", memory locked\n";
 }
-
-// A publisher that encodes into a buffer made once, so publishing allocates nothing.
-template <typename Message>
-class Encoder {
- public:
-  explicit Encoder(int capacity) : buffer_(static_cast<std::size_t>(capacity)) {}
-  void publish(lcm::LCM& lcm, const std::string& channel, const Message& msg) {
-    const int size = msg.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
-    if (size > 0) lcm.publish(channel, buffer_.data(), static_cast<unsigned>(size));
-  }
-
- private:
-  std::vector<std::uint8_t> buffer_;
-};
 
 int run(const ProcessConfig& pc) {
   ControllerConfig config;
@@ -208,8 +184,11 @@ int run(const ProcessConfig& pc) {
   ControllerCore core(config);
 
   auto latest = std::make_unique<LatestValue<FeatureFrame>>();
-  FeatureInput input(*latest, config.max_points);
-  lcm.subscribe(pc.features_channel, &FeatureInput::on_features, &input);
+  const int max_points = config.max_points;
+  Receiver<features_t> features(lcm, pc.features_channel, "esm-controller", [&latest, max_points](const features_t& msg) {
+    frame_from_message(msg, monotonic_ns(), max_points, latest->write_slot());
+    latest->publish();
+  });
   install_stop_handlers();
   std::atomic<bool> running{true};
   std::thread lcm_thread([&lcm, &running] {
@@ -220,14 +199,14 @@ int run(const ProcessConfig& pc) {
   twist_t twist{};
   twist.controller_id = controller_id;
   twist.law = config.servo.law->info.name;
-  Encoder<twist_t> twist_out(twist.getEncodedSize());
+  Publisher<twist_t> twist_out(lcm, pc.twist_channel, twist.getEncodedSize());
   controller_status_t status{};
   status.controller_id = controller_id;
   status.law = twist.law;
   status.message.reserve(128);
   status.period_nominal = 1.0 / pc.rate;
-  Encoder<controller_status_t> status_out(status.getEncodedSize() + 128);
-  Encoder<controller_config_t> config_out(config_msg.getEncodedSize());
+  Publisher<controller_status_t> status_out(lcm, pc.status_channel, status.getEncodedSize() + 128);
+  Publisher<controller_config_t> config_out(lcm, pc.config_channel, config_msg.getEncodedSize());
 
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / pc.rate));
   const int status_every = std::max(1, static_cast<int>(std::lround(pc.rate / pc.status_rate)));
@@ -237,7 +216,7 @@ int run(const ProcessConfig& pc) {
   std::cerr << "esm-controller: " << config.servo.law->info.name << ", " << config.desired.size()
             << " desired points, loop " << pc.rate << " Hz, stale after " << config.stale_after << " s, id "
             << controller_id << "\n";
-  config_out.publish(lcm, pc.config_channel, config_msg);
+  config_out.publish(config_msg);
 
   const std::int64_t start_ns = monotonic_ns();
   PeriodicSchedule schedule(period_ns, start_ns);
@@ -251,7 +230,7 @@ int run(const ProcessConfig& pc) {
     have_frame = latest->take() || have_frame;
     const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
     fill_twist_message(tick, realtime_us(), seq, twist);
-    twist_out.publish(lcm, pc.twist_channel, twist);
+    twist_out.publish(twist);
 
     if (tick.state != last_state) {
       std::fprintf(stderr, "esm-controller: %.*s -> %.*s (error %.3f px, %d points)\n",
@@ -262,31 +241,10 @@ int run(const ProcessConfig& pc) {
     }
     if (seq % status_every == 0) {
       const LoopSummary s = stats.take();
-      const StepResult& step = *tick.step;
-      status.utime = twist.utime;
-      status.state = static_cast<std::int8_t>(tick.state);
-      status.twist_status = static_cast<std::int8_t>(tick.status);
-      const std::string_view words =
-          step.problem != FrameProblem::none && tick.status != TwistStatus::stale ? describe(step.problem) : describe(tick.status);
-      status.message.assign(words.data(), words.size());
-      status.features_seq = step.features_seq;
-      status.features_age = tick.features_age;
-      status.error_norm = step.error_norm;
-      status.error_px_max = step.error_px_max;
-      status.error_px_rms = step.error_px_rms;
-      status.points_seen = step.points_seen;
-      status.points_used = step.points_used;
-      status.ticks = seq + 1;
-      status.period_mean = s.period_mean;
-      status.period_min = s.period_min;
-      status.period_max = s.period_max;
-      status.jitter_p99 = s.jitter_p99;
-      status.deadline_misses = schedule.missed();
-      status.step_time_mean = s.step_time_mean;
-      status.step_time_max = s.step_time_max;
-      status_out.publish(lcm, pc.status_channel, status);
+      fill_status_message(tick, s, {seq + 1, schedule.missed()}, twist.utime, status);
+      status_out.publish(status);
     }
-    if (seq % config_every == 0 && seq > 0) config_out.publish(lcm, pc.config_channel, config_msg);
+    if (seq % config_every == 0 && seq > 0) config_out.publish(config_msg);
     const std::int64_t done_ns = monotonic_ns();
     if (seq > 0) stats.record(static_cast<double>(wake_ns - last_wake_ns) * 1e-9, static_cast<double>(done_ns - wake_ns) * 1e-9);
     last_wake_ns = wake_ns;
@@ -297,7 +255,7 @@ int run(const ProcessConfig& pc) {
   stop.step = &core.last_step();
   stop.status = stop.step->features_seq >= 0 ? TwistStatus::stale : TwistStatus::no_features;
   fill_twist_message(stop, realtime_us(), seq, twist);
-  twist_out.publish(lcm, pc.twist_channel, twist);
+  twist_out.publish(twist);
   std::cerr << "esm-controller: stopped after " << seq << " ticks, " << schedule.missed() << " deadline misses, final "
             << describe(last_state) << " at " << core.last_step().error_px_max << " px\n";
   running.store(false);

@@ -9,11 +9,13 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "esm/channels.hpp"
 #include "esm/desired_features.hpp"
 #include "esm/features_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/receiver.hpp"
 #include "esm/stop_signal.hpp"
 
 namespace esm {
@@ -22,7 +24,7 @@ namespace {
 struct TeachConfig {
   std::string lcm_url = default_lcm_url();
   std::string out;
-  std::string features_channel = "FEATURES";
+  std::string features_channel{channel::kFeatures};
   int frames = 10;    // averaged
   int skip = 3;       // first frames ignored, while the pipeline settles
   double timeout = 10.0;
@@ -36,11 +38,11 @@ struct Sum {
 class Recorder {
  public:
   explicit Recorder(const TeachConfig& c) : config_(c) {}
-  void on_features(const lcm::ReceiveBuffer*, const std::string&, const features_t* msg) {
+  void on_features(const features_t& msg) {
     FeatureFrame& frame = *frame_;
-    frame_from_message(*msg, monotonic_ns(), kFrameCapacity, frame);
+    frame_from_message(msg, monotonic_ns(), kFrameCapacity, frame);
     if (frame.problem != FrameProblem::none) {
-      std::cerr << "esm-teach: skipping features " << msg->seq << ": " << describe(frame.problem) << "\n";
+      std::cerr << "esm-teach: skipping features " << msg.seq << ": " << describe(frame.problem) << "\n";
       return;
     }
     if (seen_++ < config_.skip) return;
@@ -86,7 +88,8 @@ int run(const TeachConfig& c) {
     return 1;
   }
   Recorder recorder(c);
-  lcm.subscribe(c.features_channel, &Recorder::on_features, &recorder);
+  Receiver<features_t> features(lcm, c.features_channel, "esm-teach",
+                                [&recorder](const features_t& msg) { recorder.on_features(msg); });
   install_stop_handlers();
   const std::int64_t end_ns = monotonic_ns() + static_cast<std::int64_t>(c.timeout * 1e9);
   while (!recorder.done() && !stop_requested() && monotonic_ns() < end_ns) lcm.handleTimeout(100);

@@ -11,10 +11,12 @@
 
 #include "esm/data_files.hpp"
 #include "esm/camera_kinematics.hpp"
-#include "esm/camera_pose_t.hpp"
+#include "esm/camera_pose_message.hpp"
+#include "esm/channels.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/receiver.hpp"
 #include "esm/scene.hpp"
 #include "esm/stop_signal.hpp"
 #include "esm/twist_t.hpp"
@@ -32,8 +34,8 @@ struct SimConfig {
   double watchdog = 0.1;         // s without a twist before the camera stops
   double margin_px = 0.0;        // corners closer than this to the border count as out of view
   double duration = 0.0;         // s, 0 = until stopped
-  std::string twist_channel = "TWIST";
-  std::string pose_channel = "CAMERA_POSE";
+  std::string twist_channel{channel::kTwist};
+  std::string pose_channel{channel::kCameraPose};
 };
 
 std::optional<std::string> validate(const SimConfig& c) {
@@ -69,40 +71,6 @@ std::optional<int> parse(int argc, char** argv, SimConfig& c) {
   return std::nullopt;
 }
 
-class TwistInput {
- public:
-  explicit TwistInput(CameraKinematics& kinematics) : kinematics_(kinematics) {}
-  void on_twist(const lcm::ReceiveBuffer*, const std::string&, const twist_t* msg) {
-    const Twist xi = (Twist() << msg->v[0], msg->v[1], msg->v[2], msg->omega[0], msg->omega[1], msg->omega[2]).finished();
-    kinematics_.command(xi, monotonic_ns() / 1000);
-    ++received_;
-  }
-  long received() const { return received_; }
-
- private:
-  CameraKinematics& kinematics_;
-  long received_ = 0;
-};
-
-camera_pose_t pose_message(const CameraKinematics& k, std::int64_t utime, std::int64_t seq) {
-  camera_pose_t m{};
-  m.utime = utime;
-  m.seq = seq;
-  const Eigen::Vector3d p = k.pose().translation();
-  const Eigen::Quaterniond q(k.pose().rotation());
-  for (int i = 0; i < 3; ++i) {
-    m.position[i] = p(i);
-    m.v[i] = k.applied()(i);
-    m.omega[i] = k.applied()(3 + i);
-  }
-  m.orientation[0] = q.w();
-  m.orientation[1] = q.x();
-  m.orientation[2] = q.y();
-  m.orientation[3] = q.z();
-  m.watchdog = k.watchdog_tripped();
-  return m;
-}
-
 int run(const SimConfig& c) {
   Scene scene;
   try {
@@ -118,8 +86,10 @@ int run(const SimConfig& c) {
   }
   CameraKinematics kinematics(pose_from_vector(c.start), static_cast<std::int64_t>(std::llround(c.watchdog * 1e6)));
   VisibilityMonitor monitor(scene, c.margin_px);
-  TwistInput input(kinematics);
-  lcm.subscribe(c.twist_channel, &TwistInput::on_twist, &input);
+  Receiver<twist_t> twists(lcm, c.twist_channel, "esm-sim", [&kinematics](const twist_t& m) {
+    const Twist xi = (Twist() << m.v[0], m.v[1], m.v[2], m.omega[0], m.omega[1], m.omega[2]).finished();
+    kinematics.command(xi, monotonic_ns() / 1000);
+  });
   install_stop_handlers();
 
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / c.rate));
@@ -147,7 +117,8 @@ int run(const SimConfig& c) {
                 << "\n";
     }
     if (tick % publish_every == 0) {
-      const camera_pose_t msg = pose_message(kinematics, realtime_us(), seq++);
+      const camera_pose_t msg =
+          camera_pose_message(kinematics.pose(), kinematics.applied(), kinematics.watchdog_tripped(), realtime_us(), seq++);
       lcm.publish(c.pose_channel, &msg);
       for (const VisibilityChange& change : monitor.update(kinematics.pose())) {
         std::cerr << "esm-sim: " << describe(change) << "\n";
@@ -156,7 +127,7 @@ int run(const SimConfig& c) {
     if (c.duration > 0.0 && static_cast<double>(now_ns - start_ns) * 1e-9 >= c.duration) break;
   }
   std::cerr << "esm-sim: stopped at " << pose_to_vector(kinematics.pose()).transpose() << "; twists received "
-            << input.received() << ", refused " << kinematics.refused_twists() << ", watchdog trips "
+            << twists.accepted() << ", undecodable " << twists.refused() << ", refused " << kinematics.refused_twists() << ", watchdog trips "
             << kinematics.watchdog_trips() << ", corners gone behind " << monitor.went_behind() << ", out of view "
             << monitor.went_outside() << ", missed ticks " << schedule.missed() << "\n";
   return 0;

@@ -8,12 +8,14 @@ esm_add_test(test_system_units
 # Its own binary: it counts every allocation of the process.
 esm_add_test(test_controller_allocation
   SOURCES controller_allocation_test.cpp
-  LIBS esm_controller_loop esm_common esm_test_allocation_counter
+  LIBS esm_controller_loop esm_common esm_messages esm_test_allocation_counter
   LABELS unit)
 
 # End to end: the real processes over real LCM, each test on its own udpm port.
 add_executable(esm-log-tamper-config tamper_config.cpp)
 target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
+# A test helper, not a user tool: kept out of bin/.
+set_target_properties(esm-log-tamper-config PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(system_tests

@@ -22,7 +22,7 @@ def test(build, port):
 
         # The same run, checked against another law's configuration: every moving twist must differ.
         tampered = s.dir / "tampered.lcmlog"
-        subprocess.run([str(s.tools / "esm-log-tamper-config"), str(s.log), str(tampered), "jp-current"], check=True)
+        subprocess.run([str(s.tools.parent / "tests" / "system" / "esm-log-tamper-config"), str(s.log), str(tampered), "jp-current"], check=True)
         w = s.verify_log(tampered)
         check(w.get("mismatches", 0) > 20, f"with the wrong law, verify-log finds {w.get('mismatches')} mismatches")
 

@@ -91,7 +91,7 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
   std::vector<double> corner_error_px, depth_error, reprojection_px, distance, tilt, roll;
   for (const ViewSample& v : views) {
     VisionPipeline pipeline(v.scene);
-    const FrameFeatures f = pipeline.process(make_frame(renderer.render(v.scene, v.T_world_camera), 0, "render"));
+    const ImageFeatures f = pipeline.process(make_frame(renderer.render(v.scene, v.T_world_camera), 0, "render"));
     ASSERT_EQ(f.tags.size(), 1u) << "distance " << v.distance_m << " m, tilt " << v.tilt_rad << " rad, side "
                                  << v.scene.tags[0].side << " m";
     ASSERT_EQ(f.tags[0].id, v.scene.tags[0].id);
@@ -103,8 +103,8 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
       const Eigen::Vector2d true_px =
           normalised_to_pixel(v.scene.camera.pinhole, truth.features.xy.col(static_cast<Eigen::Index>(i)));
       const double true_depth = truth.features.depth(static_cast<Eigen::Index>(i));
-      corner_error_px.push_back((f.corners[i].pixel - true_px).norm());
-      depth_error.push_back(std::abs(f.corners[i].depth - true_depth) / true_depth);
+      corner_error_px.push_back((f.corners[i].pixel() - true_px).norm());
+      depth_error.push_back(std::abs(f.corners[i].z - true_depth) / true_depth);
     }
     distance.push_back(v.distance_m);
     tilt.push_back(v.tilt_rad * 180.0 / std::numbers::pi);

@@ -24,11 +24,11 @@ bool any_contains(const std::vector<std::string>& notes, const std::string& part
   return false;
 }
 
-void expect_same_corners(const FrameFeatures& a, const FrameFeatures& b, double tolerance_px) {
+void expect_same_corners(const ImageFeatures& a, const ImageFeatures& b, double tolerance_px) {
   ASSERT_EQ(a.corners.size(), b.corners.size());
   for (std::size_t i = 0; i < a.corners.size(); ++i) {
     EXPECT_EQ(a.corners[i].key, b.corners[i].key);
-    EXPECT_LT((a.corners[i].pixel - b.corners[i].pixel).norm(), tolerance_px);
+    EXPECT_LT((a.corners[i].pixel() - b.corners[i].pixel()).norm(), tolerance_px);
   }
 }
 
@@ -37,17 +37,17 @@ class BadInput : public ::testing::Test {
   Scene scene = test::default_scene();
   VisionPipeline pipeline{scene};
   cv::Mat grey = test::render(scene);
-  FrameFeatures reference = pipeline.process(make_frame(grey, 0, "reference"));
+  ImageFeatures reference = pipeline.process(make_frame(grey, 0, "reference"));
 };
 
 TEST_F(BadInput, MissingFileIsReportedAndTheNextFileIsStillRead) {
   test::ScratchDir dir("esm_bad_input");
   cv::imwrite(dir / "tag.png", grey);
   ImageFilesSource source({dir / "absent.png", dir / "tag.png"});
-  const FrameFeatures missing = pipeline.process(*source.next());
+  const ImageFeatures missing = pipeline.process(*source.next());
   EXPECT_TRUE(contains(missing.problem, "no such file")) << missing.problem;
   EXPECT_TRUE(missing.corners.empty());
-  const FrameFeatures next = pipeline.process(*source.next());
+  const ImageFeatures next = pipeline.process(*source.next());
   EXPECT_TRUE(next.problem.empty());
   expect_same_corners(next, reference, 1e-9);
   EXPECT_FALSE(source.next());
@@ -57,7 +57,7 @@ TEST_F(BadInput, UnreadableFileIsReported) {
   test::ScratchDir dir("esm_bad_input");
   std::ofstream(dir / "broken.png") << "this is not a PNG";
   ImageFilesSource source({dir / "broken.png"});
-  const FrameFeatures f = pipeline.process(*source.next());
+  const ImageFeatures f = pipeline.process(*source.next());
   EXPECT_TRUE(contains(f.problem, "not a readable image")) << f.problem;
 }
 
@@ -71,7 +71,7 @@ TEST_F(BadInput, EmptyImageIsReportedNotThrown) {
 TEST_F(BadInput, ColourImageIsConvertedAndDetectedAsItsGrey) {
   cv::Mat colour;
   cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
-  const FrameFeatures f = pipeline.process(make_frame(colour, 0, "colour"));
+  const ImageFeatures f = pipeline.process(make_frame(colour, 0, "colour"));
   EXPECT_TRUE(any_contains(f.notes, "colour")) << "no note of the conversion";
   expect_same_corners(f, reference, 1e-9);
   Frame by_hand;
@@ -83,10 +83,10 @@ TEST_F(BadInput, SixteenBitImageIsScaledToEightBitsAndDetectedAlike) {
   cv::Mat full_range, twelve_bit;
   grey.convertTo(full_range, CV_16U, 257.0);
   grey.convertTo(twelve_bit, CV_16U, 16.0);
-  const FrameFeatures full = pipeline.process(make_frame(full_range, 0, "16-bit"));
+  const ImageFeatures full = pipeline.process(make_frame(full_range, 0, "16-bit"));
   EXPECT_TRUE(any_contains(full.notes, "16-bit")) << "no note of the conversion";
   expect_same_corners(full, reference, 1e-9);
-  const FrameFeatures twelve = pipeline.process(make_frame(twelve_bit, 0, "12-bit in 16"));
+  const ImageFeatures twelve = pipeline.process(make_frame(twelve_bit, 0, "12-bit in 16"));
   EXPECT_TRUE(any_contains(twelve.notes, "12 bits"));
   expect_same_corners(twelve, reference, 0.05);
 }
@@ -100,7 +100,7 @@ TEST_F(BadInput, UnsupportedPixelTypeIsReported) {
 TEST_F(BadInput, TagIdNotInTheSceneIsIgnoredAndCounted) {
   Scene other = scene;
   other.tags[0].id = 5;
-  const FrameFeatures f = pipeline.process(make_frame(test::render(other), 0, "id 5"));
+  const ImageFeatures f = pipeline.process(make_frame(test::render(other), 0, "id 5"));
   EXPECT_TRUE(f.problem.empty());
   EXPECT_EQ(f.unknown_ids, 1);
   EXPECT_TRUE(f.tags.empty());
@@ -120,7 +120,7 @@ TEST_F(BadInput, SameIdTwiceDropsBothAndCountsThem) {
   Scene table = twice;
   table.tags.erase(table.tags.begin());
   VisionPipeline two_ids(table);
-  const FrameFeatures f = two_ids.process(make_frame(test::render(twice), 0, "twice"));
+  const ImageFeatures f = two_ids.process(make_frame(test::render(twice), 0, "twice"));
   EXPECT_EQ(f.duplicate_ids, 2);
   ASSERT_EQ(f.tags.size(), 1u);
   EXPECT_EQ(f.tags[0].id, 1);
@@ -129,7 +129,7 @@ TEST_F(BadInput, SameIdTwiceDropsBothAndCountsThem) {
 }
 
 TEST_F(BadInput, NoTagGivesAnEmptyFeatureSetNotAnError) {
-  const FrameFeatures f = pipeline.process(make_frame(cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)), 0, "blank"));
+  const ImageFeatures f = pipeline.process(make_frame(cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)), 0, "blank"));
   EXPECT_TRUE(f.problem.empty());
   EXPECT_TRUE(f.notes.empty());
   EXPECT_TRUE(f.tags.empty());

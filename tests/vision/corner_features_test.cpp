@@ -44,7 +44,7 @@ TEST(CornerFeatures, ExactCornersGiveTheTagPoseDepthAndNormalisedCoordinates) {
   const double side = 0.12;
   TagSizes sizes;
   sizes.side_by_id[7] = side;
-  const FrameFeatures f = corner_features({exact_detection(7, side, T_camera_tag, camera)}, sizes, camera);
+  const ImageFeatures f = corner_features({exact_detection(7, side, T_camera_tag, camera)}, sizes, camera);
   ASSERT_EQ(f.tags.size(), 1u);
   ASSERT_EQ(f.corners.size(), 4u);
   EXPECT_TRUE(f.tags[0].T_camera_tag.isApprox(T_camera_tag, 1e-6));
@@ -54,8 +54,8 @@ TEST(CornerFeatures, ExactCornersGiveTheTagPoseDepthAndNormalisedCoordinates) {
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector3d p = T_camera_tag * in_tag[k];
     EXPECT_EQ(f.corners[k].key, (CornerKey{7, k}));
-    EXPECT_NEAR(f.corners[k].depth, p.z(), 1e-6);
-    EXPECT_LT((f.corners[k].normalised - p.head<2>() / p.z()).norm(), 1e-6) << "corner " << k;
+    EXPECT_NEAR(f.corners[k].z, p.z(), 1e-6);
+    EXPECT_LT((f.corners[k].normalised() - p.head<2>() / p.z()).norm(), 1e-6) << "corner " << k;
   }
 }
 
@@ -66,7 +66,7 @@ TEST(CornerFeatures, ReprojectionErrorGrowsWithCornerNoise) {
   sizes.any_id_side = side;
   TagDetection d = exact_detection(1, side, tag_pose(0, 0, 0.5, {0.1, 0.2, 0.0}), camera);
   d.corners_px[2] += Eigen::Vector2d(2.0, -1.0);
-  const FrameFeatures f = corner_features({d}, sizes, camera);
+  const ImageFeatures f = corner_features({d}, sizes, camera);
   ASSERT_EQ(f.tags.size(), 1u);
   EXPECT_GT(f.tags[0].reprojection_error_px, 0.3);
 }
@@ -79,7 +79,7 @@ TEST(CornerFeatures, PoseFitsNoisyCornersOfAFrontoParallelTagAsWellAsTheyFitTheT
   TagDetection d = exact_detection(0, side, tag_pose(0, 0, 0.5, {0, 0, 0}), camera);
   const Eigen::Vector2d noise[4] = {{0.1, -0.1}, {-0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}};
   for (int k = 0; k < 4; ++k) d.corners_px[k] += noise[k];
-  const FrameFeatures f = corner_features({d}, sizes, camera);
+  const ImageFeatures f = corner_features({d}, sizes, camera);
   ASSERT_EQ(f.tags.size(), 1u);
   EXPECT_LE(f.tags[0].reprojection_error_px, std::sqrt(0.1 * 0.1 + 0.1 * 0.1));
   EXPECT_NEAR(f.tags[0].T_camera_tag.translation().z(), 0.5, 0.005);
@@ -89,16 +89,16 @@ TEST(CornerFeatures, PointFeaturesFollowTheRequestedKeysAndNeedAllOfThem) {
   CameraCalibration camera;
   TagSizes sizes;
   sizes.any_id_side = 0.1;
-  const FrameFeatures f = corner_features({exact_detection(2, 0.1, tag_pose(0.1, 0, 1, {0, 0, 0}), camera),
+  const ImageFeatures f = corner_features({exact_detection(2, 0.1, tag_pose(0.1, 0, 1, {0, 0, 0}), camera),
                                            exact_detection(9, 0.1, tag_pose(-0.1, 0, 1, {0, 0, 0}), camera)},
                                           sizes, camera);
   const std::vector<CornerKey> keys = {{9, 3}, {2, 0}};
   const auto s = point_features(f, keys);
   ASSERT_TRUE(s);
   ASSERT_EQ(s->size(), 2);
-  EXPECT_EQ(s->xy.col(0), f.find({9, 3})->normalised);
-  EXPECT_EQ(s->xy.col(1), f.find({2, 0})->normalised);
-  EXPECT_DOUBLE_EQ(s->depth(0), f.find({9, 3})->depth);
+  EXPECT_EQ(s->xy.col(0), f.find({9, 3})->normalised());
+  EXPECT_EQ(s->xy.col(1), f.find({2, 0})->normalised());
+  EXPECT_DOUBLE_EQ(s->depth(0), f.find({9, 3})->z);
   const std::vector<CornerKey> missing = {{2, 0}, {4, 1}};
   EXPECT_FALSE(point_features(f, missing));
 }

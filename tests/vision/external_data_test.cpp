@@ -60,7 +60,7 @@ TEST(ExternalData, SyntheticImageCornersMatchTheTruePosesWithinHalfAPixel) {
   TagSizes sizes;
   for (int id = 0; id < 5; ++id) sizes.side_by_id[id] = id < 3 ? 0.2 : 0.1;
   VisionPipeline pipeline(camera, sizes);
-  const FrameFeatures f = pipeline.process(read_frame(kData / "tag36_11_640x480.png"));
+  const ImageFeatures f = pipeline.process(read_frame(kData / "tag36_11_640x480.png"));
   ASSERT_TRUE(f.problem.empty()) << f.problem;
   ASSERT_EQ(f.tags.size(), 5u);
   double max_px = 0.0, max_depth = 0.0;
@@ -72,14 +72,14 @@ TEST(ExternalData, SyntheticImageCornersMatchTheTruePosesWithinHalfAPixel) {
     const std::array<Eigen::Vector3d, 4> in_visp_frame = {Eigen::Vector3d(-h, -h, 0), Eigen::Vector3d(h, -h, 0),
                                                           Eigen::Vector3d(h, h, 0), Eigen::Vector3d(-h, h, 0)};
     for (int k = 0; k < 4; ++k) {
-      const CornerFeature* c = f.find({id, k});
+      const FeaturePoint* c = f.find({id, k});
       ASSERT_NE(c, nullptr) << "tag " << id << " corner " << k;
       const Eigen::Vector3d p = cMo * in_visp_frame[k];
-      const double error_px = (c->pixel - *project_to_pixel(camera.pinhole, p)).norm();
+      const double error_px = (c->pixel() - *project_to_pixel(camera.pinhole, p)).norm();
       EXPECT_LT(error_px, 0.5) << "tag " << id << " corner " << k;
       max_px = std::max(max_px, error_px);
       if (id < 3) {
-        const double depth_error = std::abs(c->depth - p.z()) / p.z();
+        const double depth_error = std::abs(c->z - p.z()) / p.z();
         EXPECT_LT(depth_error, 0.01) << "tag " << id << " corner " << k;
         max_depth = std::max(max_depth, depth_error);
       }
@@ -96,7 +96,7 @@ TEST(ExternalData, RealPhotoCornersMatchTheReferenceWithinHalfAPixel) {
   TagSizes sizes;
   sizes.any_id_side = 0.053;
   VisionPipeline pipeline(camera, sizes);
-  const FrameFeatures f = pipeline.process(read_frame(kData / "AprilTag.png"));
+  const ImageFeatures f = pipeline.process(read_frame(kData / "AprilTag.png"));
   ASSERT_TRUE(f.problem.empty()) << f.problem;
   const auto reference = read_reference_corners(kData / "AprilTag_detections.txt");
   ASSERT_EQ(reference.size(), 12u);
@@ -104,11 +104,11 @@ TEST(ExternalData, RealPhotoCornersMatchTheReferenceWithinHalfAPixel) {
   double max_px = 0.0;
   for (const auto& [id, corners] : reference) {
     for (int k = 0; k < 4; ++k) {
-      const CornerFeature* c = f.find({id, k});
+      const FeaturePoint* c = f.find({id, k});
       ASSERT_NE(c, nullptr) << "tag " << id << " corner " << k;
       // The file is (v, u), and raw AprilTag output: pixel centres at half-integers (apriltag_detector.hpp).
       const Eigen::Vector2d reference_px(corners[k].y() - 0.5, corners[k].x() - 0.5);
-      const double error_px = (c->pixel - reference_px).norm();
+      const double error_px = (c->pixel() - reference_px).norm();
       EXPECT_LT(error_px, 0.5) << "tag " << id << " corner " << k;
       max_px = std::max(max_px, error_px);
     }

@@ -60,7 +60,7 @@ TEST(ImageSources, VideoFileFramesAreReadAndDetected) {
   VisionPipeline pipeline(scene);
   int frames = 0;
   while (auto frame = source.next()) {
-    const FrameFeatures f = pipeline.process(*frame);
+    const ImageFeatures f = pipeline.process(*frame);
     EXPECT_TRUE(f.problem.empty()) << f.problem;
     EXPECT_EQ(f.tags.size(), 1u) << frame->name;
     ++frames;
@@ -97,8 +97,8 @@ TEST(ImageSources, RenderedSourceRendersEachPoseInOrderAndReportsRenderFailures)
   EXPECT_EQ(first.utime, 0);
   EXPECT_EQ(second.utime, 20000);
   EXPECT_EQ((std::vector<double>{0.7, 1.3}), rendered_at);
-  EXPECT_GT(pipeline.process(first).corners[0].depth, 0.6);
-  EXPECT_GT(pipeline.process(second).corners[0].depth, 1.2);
+  EXPECT_GT(pipeline.process(first).corners[0].z, 0.6);
+  EXPECT_GT(pipeline.process(second).corners[0].z, 1.2);
   const Frame failed = *source.next();
   EXPECT_NE(failed.problem.find("camera behind the wall"), std::string::npos);
   EXPECT_FALSE(source.next());

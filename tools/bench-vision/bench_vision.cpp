@@ -88,7 +88,7 @@ void BM_Pipeline(benchmark::State& state) {
   for (const cv::Mat& f : frames()) input.push_back(esm::make_frame(f, 0, "bench"));
   std::size_t i = 0;
   for (auto _ : state) {
-    esm::FrameFeatures features = pipeline.process(input[i++ % input.size()]);
+    esm::ImageFeatures features = pipeline.process(input[i++ % input.size()]);
     if (features.corners.size() != 4) state.SkipWithError("the tag was not found");
     benchmark::DoNotOptimize(features.corners.data());
   }
@@ -102,7 +102,7 @@ void BM_FeaturesOnly(benchmark::State& state) {
   const esm::TagSizes sizes = esm::tag_sizes(scene(), "tag36h11");
   std::size_t i = 0;
   for (auto _ : state) {
-    esm::FrameFeatures features = esm::corner_features(detections[i++ % detections.size()], sizes, scene().camera);
+    esm::ImageFeatures features = esm::corner_features(detections[i++ % detections.size()], sizes, scene().camera);
     benchmark::DoNotOptimize(features.corners.data());
   }
 }

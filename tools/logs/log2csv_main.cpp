@@ -1,6 +1,8 @@
 // esm-log2csv: each channel of an LCM log to DIR/<CHANNEL>.csv, one row per message (per point for
 // features), doubles with 17 significant digits so that nothing is lost. Types are recognised by
-// their hash; channels of other types are counted and skipped.
+// their hash; channels of other types are counted and skipped. File names come from channel names,
+// which anyone on the bus can choose: a name that is not a plain file name is refused, not followed.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,9 +17,9 @@
 #include "esm/controller_status_t.hpp"
 #include "esm/features_t.hpp"
 #include "esm/flag_parser.hpp"
-#include "esm/image_t.hpp"
+#include "esm/image_message.hpp"
+#include "esm/log_reader.hpp"
 #include "esm/twist_t.hpp"
-#include "log_reader.hpp"
 
 namespace esm {
 namespace {
@@ -48,11 +50,24 @@ class Row {
   std::string text_;
 };
 
+// Letters, digits, '_', '-' and '.', not starting with '.': never a path, never hidden.
+bool safe_file_stem(const std::string& channel) {
+  if (channel.empty() || channel.front() == '.') return false;
+  for (const char c : channel) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  }
+  return true;
+}
+
 class Exporter {
  public:
   Exporter(std::filesystem::path dir, std::string images_dir) : dir_(std::move(dir)), images_(std::move(images_dir)) {}
 
-  void add(const lcm::LogEvent& e) {
+  void add(const LogEvent& e) {
+    if (!safe_file_stem(e.channel)) {
+      ++unsafe_[e.channel];
+      return;
+    }
     if (features_t m; decode_as(e, m)) return features(e, m);
     if (twist_t m; decode_as(e, m)) return twist(e, m);
     if (camera_pose_t m; decode_as(e, m)) return pose(e, m);
@@ -69,6 +84,13 @@ class Exporter {
     }
     for (const auto& [channel, n] : skipped_) {
       std::cerr << "esm-log2csv: " << channel << ": " << n << " messages of an unknown type, skipped\n";
+    }
+    for (const auto& [channel, n] : unsafe_) {
+      std::cerr << "esm-log2csv: refused " << n << " messages on a channel whose name is not a plain file name ("
+                << channel.size() << " bytes, e.g. a path): not exported\n";
+    }
+    for (const auto& [why, n] : bad_images_) {
+      std::cerr << "esm-log2csv: " << n << " images not written as PGM: " << why << "\n";
     }
   }
 
@@ -89,7 +111,7 @@ class Exporter {
     ++rows_[channel];
   }
 
-  void features(const lcm::LogEvent& e, const features_t& m) {
+  void features(const LogEvent& e, const features_t& m) {
     static const char* header = "log_utime,utime,seq,camera_id,n,i,tag_id,corner,u,v,x,y,z";
     if (m.points.empty()) {
       Row r;
@@ -105,20 +127,20 @@ class Exporter {
       write(e.channel, header, r);
     }
   }
-  void twist(const lcm::LogEvent& e, const twist_t& m) {
+  void twist(const LogEvent& e, const twist_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << m.controller_id << m.features_seq << m.features_utime << m.v[0] << m.v[1]
       << m.v[2] << m.omega[0] << m.omega[1] << m.omega[2] << m.law << int(m.status);
     write(e.channel, "log_utime,utime,seq,controller_id,features_seq,features_utime,vx,vy,vz,wx,wy,wz,law,status", r);
   }
-  void pose(const lcm::LogEvent& e, const camera_pose_t& m) {
+  void pose(const LogEvent& e, const camera_pose_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << m.position[0] << m.position[1] << m.position[2] << m.orientation[0]
       << m.orientation[1] << m.orientation[2] << m.orientation[3] << m.v[0] << m.v[1] << m.v[2] << m.omega[0]
       << m.omega[1] << m.omega[2] << int(m.watchdog);
     write(e.channel, "log_utime,utime,seq,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,watchdog", r);
   }
-  void status(const lcm::LogEvent& e, const controller_status_t& m) {
+  void status(const LogEvent& e, const controller_status_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.controller_id << int(m.state) << m.law << int(m.twist_status) << m.message
       << m.features_seq << m.features_age << m.error_norm << m.error_px_max << m.error_px_rms << int(m.points_seen)
@@ -130,7 +152,7 @@ class Exporter {
           "jitter_p99,deadline_misses,step_time_mean,step_time_max",
           r);
   }
-  void config(const lcm::LogEvent& e, const controller_config_t& m) {
+  void config(const LogEvent& e, const controller_config_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.controller_id << m.law << m.gain << int(m.adaptive_gain) << m.gain_at_zero
       << m.gain_at_infinity << m.gain_slope << int(m.saturate) << m.max_linear << m.max_angular << m.pinv_threshold
@@ -147,12 +169,16 @@ class Exporter {
       write(e.channel + ".desired", "log_utime,controller_id,tag_id,corner,u,v,x,y,z", d);
     }
   }
-  void image(const lcm::LogEvent& e, const image_t& m) {
+  void image(const LogEvent& e, const image_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << int(m.camera_id) << int(m.width) << int(m.height) << int(m.stride)
       << int(m.pixel_format) << int(m.size);
     write(e.channel, "log_utime,utime,seq,camera_id,width,height,stride,pixel_format,size", r);
-    if (images_.empty() || m.pixel_format != image_t::PIXEL_FORMAT_GRAY8) return;
+    if (images_.empty()) return;
+    if (std::string problem = image_problem(m); !problem.empty() || m.pixel_format != image_t::PIXEL_FORMAT_GRAY8) {
+      ++bad_images_[problem.empty() ? "not GRAY8" : problem];
+      return;
+    }
     const auto path = std::filesystem::path(images_) / (e.channel + "_" + std::to_string(m.seq) + ".pgm");
     std::ofstream pgm(path, std::ios::binary);
     pgm << "P5\n" << m.width << " " << m.height << "\n255\n";
@@ -164,7 +190,7 @@ class Exporter {
   std::filesystem::path dir_;
   std::string images_;
   std::map<std::string, std::unique_ptr<std::ofstream>> files_;
-  std::map<std::string, long> rows_, skipped_;
+  std::map<std::string, long> rows_, skipped_, unsafe_, bad_images_;
 };
 
 }  // namespace
@@ -185,9 +211,14 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(dir);
     if (!images.empty()) std::filesystem::create_directories(images);
     esm::Exporter exporter(dir, images);
-    const long events = esm::for_each_event(log, [&](const lcm::LogEvent& e) { exporter.add(e); });
+    const esm::LogSummary read = esm::for_each_event(log, [&](const esm::LogEvent& e) { exporter.add(e); });
     exporter.report();
-    std::cerr << "esm-log2csv: " << events << " events from " << log << "\n";
+    std::cerr << "esm-log2csv: " << read.events << " events from " << log << "\n";
+    if (read.end != esm::LogEnd::complete) {
+      std::cerr << "esm-log2csv: the log is " << esm::describe(read.end) << " at byte " << read.end_offset << ": "
+                << read.problem << "; the events before it were exported\n";
+      return 1;
+    }
   } catch (const std::exception& e) {
     std::cerr << "esm-log2csv: " << e.what() << "\n";
     return 1;

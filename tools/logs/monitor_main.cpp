@@ -17,6 +17,9 @@
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/channels.hpp"
+#include "esm/controller_messages.hpp"
+#include "esm/receiver.hpp"
 #include "esm/se3.hpp"
 #include "esm/stop_signal.hpp"
 
@@ -29,15 +32,15 @@ struct MonitorConfig {
   double timeout = 30.0;
   bool until_converged = false;
   std::string summary;  // file to write the summary to, as well as stdout
-  std::string pose_channel = "CAMERA_POSE", status_channel = "CONTROLLER_STATUS";
+  std::string pose_channel{channel::kCameraPose}, status_channel{channel::kControllerStatus};
 };
 
 class Observer {
  public:
   explicit Observer(const Eigen::Isometry3d& T_world_desired) : T_desired_world_(T_world_desired.inverse()) {}
 
-  void on_pose(const lcm::ReceiveBuffer*, const std::string&, const camera_pose_t* m) {
-    const Eigen::Vector3d p(m->position[0], m->position[1], m->position[2]);
+  void on_pose(const camera_pose_t& m) {
+    const Eigen::Vector3d p(m.position[0], m.position[1], m.position[2]);
     if (!p.allFinite()) return;
     if (last_position_) path_length_ += (p - *last_position_).norm();
     last_position_ = p;
@@ -46,13 +49,13 @@ class Observer {
     max_retreat_ = std::max(max_retreat_, -tz);
     max_advance_ = std::max(max_advance_, tz);
     ++poses_;
-    last_pose_ = *m;
+    last_pose_ = m;
   }
 
-  void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* m) {
-    if (!servoing_since_ && m->state == controller_status_t::STATE_SERVOING) servoing_since_ = m->utime;
-    if (!converged_at_ && m->state == controller_status_t::STATE_CONVERGED) converged_at_ = m->utime;
-    last_status_ = *m;
+  void on_status(const controller_status_t& m) {
+    if (!servoing_since_ && m.state == controller_status_t::STATE_SERVOING) servoing_since_ = m.utime;
+    if (!converged_at_ && m.state == controller_status_t::STATE_CONVERGED) converged_at_ = m.utime;
+    last_status_ = m;
   }
 
   bool converged() const { return converged_at_.has_value(); }
@@ -66,7 +69,7 @@ class Observer {
     }
     if (last_status_) {
       s << "law: " << last_status_->law << "\n"
-        << "final_state: " << state_name(last_status_->state) << "\n"
+        << "final_state: " << describe_state(last_status_->state) << "\n"
         << "final_error_px: " << last_status_->error_px_max << "\n"
         << "final_error_px_rms: " << last_status_->error_px_rms << "\n"
         << "points_used: " << last_status_->points_used << "\n"
@@ -85,17 +88,6 @@ class Observer {
   }
 
  private:
-  static const char* state_name(int state) {
-    switch (state) {
-      case controller_status_t::STATE_WAITING: return "waiting";
-      case controller_status_t::STATE_SERVOING: return "servoing";
-      case controller_status_t::STATE_CONVERGED: return "converged";
-      case controller_status_t::STATE_STALE: return "stale";
-      case controller_status_t::STATE_FAULT: return "fault";
-    }
-    return "unknown";
-  }
-
   Eigen::Isometry3d T_desired_world_;
   std::optional<Eigen::Vector3d> last_position_;
   double path_length_ = 0.0, max_abs_tz_ = 0.0, max_retreat_ = 0.0, max_advance_ = 0.0;
@@ -132,8 +124,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   esm::Observer observer(esm::pose_from_vector(c.desired_pose));
-  lcm.subscribe(c.pose_channel, &esm::Observer::on_pose, &observer);
-  lcm.subscribe(c.status_channel, &esm::Observer::on_status, &observer);
+  esm::Receiver<esm::camera_pose_t> poses(lcm, c.pose_channel, "esm-monitor",
+                                          [&observer](const esm::camera_pose_t& m) { observer.on_pose(m); });
+  esm::Receiver<esm::controller_status_t> statuses(lcm, c.status_channel, "esm-monitor",
+                                                   [&observer](const esm::controller_status_t& m) { observer.on_status(m); });
   esm::install_stop_handlers();
   const std::int64_t end_ns = esm::monotonic_ns() + static_cast<std::int64_t>(c.timeout * 1e9);
   while (!esm::stop_requested() && esm::monotonic_ns() < end_ns && !(c.until_converged && observer.converged())) {

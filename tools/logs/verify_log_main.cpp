@@ -1,6 +1,11 @@
 // esm-verify-log: recomputes every twist of a log from the features it names and the controller's
 // logged configuration (CONTROLLER_CONFIG), with the controller's own code, and counts the twists
 // that differ in any bit. A controller whose output depends only on its inputs gives 0.
+//
+// A pass means every twist in the log was checked: a log that is cut short or damaged, a controller
+// run whose twist seqs repeat or go backwards (appended twice, reordered), or a twist that names
+// features the log lacks fails. Gaps in a channel's seq are messages the logger lost; they are
+// reported, since what is not in the log cannot be checked.
 #include <bit>
 #include <cstdio>
 #include <iostream>
@@ -13,9 +18,10 @@
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
 #include "esm/features_message.hpp"
+#include "esm/channels.hpp"
 #include "esm/flag_parser.hpp"
+#include "esm/log_reader.hpp"
 #include "esm/twist_t.hpp"
-#include "log_reader.hpp"
 
 namespace esm {
 namespace {
@@ -27,11 +33,12 @@ struct Log {
   std::map<ImageKey, features_t> features;
   std::map<std::int64_t, std::vector<twist_t>> twists;  // per controller run, in log order
   long duplicate_features = 0;
+  LogSummary read;
 };
 
 Log read_log(const std::string& path, const std::string& features_channel) {
   Log log;
-  for_each_event(path, [&](const lcm::LogEvent& e) {
+  log.read = for_each_event(path, [&](const LogEvent& e) {
     if (controller_config_t c; decode_as(e, c)) {
       log.configs.emplace(c.controller_id, std::move(c));
     } else if (twist_t t; decode_as(e, t)) {
@@ -47,8 +54,23 @@ Log read_log(const std::string& path, const std::string& features_channel) {
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 struct Tally {
-  long twists = 0, recomputed = 0, mismatches = 0, unverifiable = 0;
+  long twists = 0, recomputed = 0, mismatches = 0, unverifiable = 0, out_of_order = 0, lost = 0;
 };
+
+// Twist seqs of one controller run must rise; a gap is twists the logger lost.
+void check_order(const std::vector<twist_t>& twists, Tally& tally) {
+  for (std::size_t i = 1; i < twists.size(); ++i) {
+    const std::int64_t step = twists[i].seq - twists[i - 1].seq;
+    if (step <= 0) {
+      if (tally.out_of_order++ < 10) {
+        std::cerr << "esm-verify-log: twist seq " << twists[i].seq << " follows seq " << twists[i - 1].seq
+                  << " (duplicated or out of order)\n";
+      }
+    } else {
+      tally.lost += step - 1;
+    }
+  }
+}
 
 void report_mismatch(const twist_t& t, const Twist& expected, TwistStatus expected_status, long& shown) {
   if (shown++ >= 10) return;
@@ -63,6 +85,7 @@ void report_mismatch(const twist_t& t, const Twist& expected, TwistStatus expect
 // Steps the frames in the order the twists name them, as the controller did (controller_core.hpp).
 Tally verify_run(const controller_config_t& config_msg, const std::vector<twist_t>& twists, const Log& log) {
   Tally tally;
+  check_order(twists, tally);
   ControllerCore core(config_from_message(config_msg));
   auto frame = std::make_unique<FeatureFrame>();
   bool stepped_any = false;
@@ -111,7 +134,7 @@ Tally verify_run(const controller_config_t& config_msg, const std::vector<twist_
 }  // namespace esm
 
 int main(int argc, char** argv) {
-  std::string log_path, features_channel = "FEATURES";
+  std::string log_path, features_channel{esm::channel::kFeatures};
   esm::FlagParser flags("esm-verify-log",
                         "Recomputes every logged twist from the features it names and the logged controller\n"
                         "configuration; prints the number of twists that differ in any bit. Exit 0 when none do.");
@@ -124,6 +147,11 @@ int main(int argc, char** argv) {
   }
   try {
     const esm::Log log = esm::read_log(log_path, features_channel);
+    const bool complete = log.read.end == esm::LogEnd::complete;
+    if (!complete) {
+      std::cerr << "esm-verify-log: the log is " << esm::describe(log.read.end) << " at byte " << log.read.end_offset << " ("
+                << log.read.problem << "); only the " << log.read.events << " events before it were read\n";
+    }
     if (log.twists.empty()) {
       std::cerr << "esm-verify-log: no twists in " << log_path << "\n";
       return 1;
@@ -141,18 +169,23 @@ int main(int argc, char** argv) {
       const esm::Tally t = esm::verify_run(config->second, twists, log);
       std::cerr << "esm-verify-log: controller run " << id << " (" << config->second.law << "): " << t.twists
                 << " twists, " << t.recomputed << " steps recomputed, " << t.mismatches << " mismatches, "
-                << t.unverifiable << " unverifiable\n";
+                << t.unverifiable << " unverifiable, " << t.out_of_order << " out of order, " << t.lost
+                << " lost by the logger\n";
       total.twists += t.twists;
       total.recomputed += t.recomputed;
       total.mismatches += t.mismatches;
       total.unverifiable += t.unverifiable;
+      total.out_of_order += t.out_of_order;
+      total.lost += t.lost;
     }
     if (log.duplicate_features > 0) {
       std::cerr << "esm-verify-log: " << log.duplicate_features << " features messages repeated a (seq, utime)\n";
     }
     std::cout << "twists " << total.twists << " recomputed " << total.recomputed << " mismatches " << total.mismatches
-              << " unverifiable " << total.unverifiable << "\n";
-    return total.mismatches == 0 && total.unverifiable == 0 ? 0 : 1;
+              << " unverifiable " << total.unverifiable << " out_of_order " << total.out_of_order << " lost "
+              << total.lost << " complete " << (complete ? 1 : 0) << "\n";
+    const bool pass = complete && total.mismatches == 0 && total.unverifiable == 0 && total.out_of_order == 0;
+    return pass ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "esm-verify-log: " << e.what() << "\n";
     return 1;

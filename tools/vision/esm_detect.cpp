@@ -76,7 +76,7 @@ std::string overlay_path(const std::string& overlay, int index, bool several) {
   return (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
 }
 
-void draw_overlay(const cv::Mat& grey, const esm::FrameFeatures& f, const std::string& path) {
+void draw_overlay(const cv::Mat& grey, const esm::ImageFeatures& f, const std::string& path) {
   cv::Mat image;
   cv::cvtColor(grey, image, cv::COLOR_GRAY2BGR);
   // Sub-pixel drawing: coordinates scaled by 2^shift, with OpenCV's pixel centres at integers as ours.
@@ -87,15 +87,15 @@ void draw_overlay(const cv::Mat& grey, const esm::FrameFeatures& f, const std::s
     std::vector<cv::Point> quad;
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (int k = 0; k < 4; ++k) {
-      const esm::CornerFeature* c = f.find({tag.id, k});
-      quad.push_back(at(c->pixel));
-      centre += c->pixel / 4.0;
+      const esm::FeaturePoint* c = f.find({tag.id, k});
+      quad.push_back(at(c->pixel()));
+      centre += c->pixel() / 4.0;
     }
     cv::polylines(image, quad, true, cv::Scalar(0, 200, 0), 1, cv::LINE_AA, shift);
     for (int k = 0; k < 4; ++k) {
-      const esm::CornerFeature* c = f.find({tag.id, k});
-      cv::circle(image, at(c->pixel), 3 << shift, cv::Scalar(0, 0, 255), 1, cv::LINE_AA, shift);
-      cv::putText(image, std::to_string(k), cv::Point(cvRound(c->pixel.x()) + 4, cvRound(c->pixel.y()) - 4),
+      const esm::FeaturePoint* c = f.find({tag.id, k});
+      cv::circle(image, at(c->pixel()), 3 << shift, cv::Scalar(0, 0, 255), 1, cv::LINE_AA, shift);
+      cv::putText(image, std::to_string(k), cv::Point(cvRound(c->pixel().x()) + 4, cvRound(c->pixel().y()) - 4),
                   cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
     }
     cv::putText(image, "id " + std::to_string(tag.id), cv::Point(cvRound(centre.x()) - 16, cvRound(centre.y()) + 5),
@@ -104,7 +104,7 @@ void draw_overlay(const cv::Mat& grey, const esm::FrameFeatures& f, const std::s
   if (!cv::imwrite(path, image)) throw std::runtime_error("cannot write overlay '" + path + "'");
 }
 
-void print(const esm::FrameFeatures& f) {
+void print(const esm::ImageFeatures& f) {
   std::printf("%s: %zu tag%s\n", f.name.c_str(), f.tags.size(), f.tags.size() == 1 ? "" : "s");
   for (const esm::TagObservation& tag : f.tags) {
     const esm::Vector6d pose = esm::pose_to_vector(tag.T_camera_tag);
@@ -113,8 +113,8 @@ void print(const esm::FrameFeatures& f) {
     std::printf("    T_camera_tag  t = (%.4f, %.4f, %.4f) m  r = (%.4f, %.4f, %.4f) rad\n", pose(0), pose(1), pose(2),
                 pose(3), pose(4), pose(5));
     for (int k = 0; k < 4; ++k) {
-      const esm::CornerFeature* c = f.find({tag.id, k});
-      std::printf("    corner %d  (%8.3f, %8.3f) px  depth %.4f m\n", k, c->pixel.x(), c->pixel.y(), c->depth);
+      const esm::FeaturePoint* c = f.find({tag.id, k});
+      std::printf("    corner %d  (%8.3f, %8.3f) px  depth %.4f m\n", k, c->pixel().x(), c->pixel().y(), c->z);
     }
   }
   for (const std::string& note : f.notes) std::printf("  note: %s\n", note.c_str());
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     int failed = 0;
     int index = 0;
     while (auto frame = source->next()) {
-      const esm::FrameFeatures f = pipeline->process(*frame);
+      const esm::ImageFeatures f = pipeline->process(*frame);
       if (!f.problem.empty()) {
         std::fprintf(stderr, "esm-detect: %s: %s\n", f.name.c_str(), f.problem.c_str());
         ++failed;

@@ -13,17 +13,21 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "esm/data_files.hpp"
-#include "esm/camera_pose_t.hpp"
+#include "esm/camera_pose_message.hpp"
+#include "esm/channels.hpp"
+#include "esm/features_message.hpp"
+#include "esm/image_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/image_files_source.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
 #include "esm/pushed_frame_source.hpp"
+#include "esm/rate_limited_log.hpp"
+#include "esm/receiver.hpp"
 #include "esm/renderer.hpp"
 #include "esm/stop_signal.hpp"
 #include "esm/video_capture_source.hpp"
 #include "esm/vision_pipeline.hpp"
-#include "features_publisher.hpp"
 
 namespace esm {
 namespace {
@@ -37,7 +41,7 @@ struct VisionConfig {
   int camera_id = 0;
   bool publish_images = false;
   double duration = 0.0;
-  std::string pose_channel = "CAMERA_POSE", image_channel = "IMAGE", features_channel = "FEATURES";
+  std::string pose_channel{channel::kCameraPose}, image_channel{channel::kImage}, features_channel{channel::kFeatures};
   double quad_decimate = 1.0;
   RenderOptions render;
   bool quiet = false;
@@ -95,33 +99,34 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
 struct LatestPose {
   std::optional<Eigen::Isometry3d> T_world_camera;
   std::int64_t utime = 0;
-  void on_pose(const lcm::ReceiveBuffer*, const std::string&, const camera_pose_t* m) {
-    const Eigen::Quaterniond q(m->orientation[0], m->orientation[1], m->orientation[2], m->orientation[3]);
-    const Eigen::Vector3d p(m->position[0], m->position[1], m->position[2]);
-    if (!p.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-6) {
-      std::cerr << "esm-vision: ignoring an invalid camera pose (seq " << m->seq << ")\n";
+  long refused = 0;
+  RateLimitedLog log{"esm-vision"};
+  void on_pose(const camera_pose_t& m) {
+    const std::optional<Eigen::Isometry3d> T = pose_from_message(m);
+    if (!T) {
+      ++refused;
+      log.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", monotonic_ns());
       return;
     }
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = q.normalized().toRotationMatrix();
-    T.translation() = p;
-    T_world_camera = T;
-    utime = m->utime;
+    T_world_camera = *T;
+    utime = m.utime;
   }
 };
 
-class Publisher {
+class FeatureOutput {
  public:
-  Publisher(lcm::LCM& lcm, const VisionConfig& c) : lcm_(lcm), c_(c) {}
+  FeatureOutput(lcm::LCM& lcm, const VisionConfig& c) : lcm_(lcm), c_(c) {}
 
   // Processes one frame; seq is the image's number (kept from IMAGE messages, so a replay reproduces it).
   void process(VisionPipeline& pipeline, const Frame& frame, std::int64_t seq) {
-    const FrameFeatures f = pipeline.process(frame);
+    const ImageFeatures f = pipeline.process(frame);
     if (c_.publish_images && !frame.grey.empty()) {
-      const image_t image = image_message(frame.grey, frame.utime, seq, c_.camera_id);
+      const cv::Mat& g = frame.grey;
+      const image_t image = image_message(std::span<const std::uint8_t>(g.data, g.step[0] * static_cast<std::size_t>(g.rows)),
+                                          g.cols, g.rows, static_cast<int>(g.step[0]), frame.utime, seq, c_.camera_id);
       lcm_.publish(c_.image_channel, &image);
     }
-    const features_t msg = features_message(f, seq, c_.camera_id);
+    const features_t msg = message_from_points(f.corners, f.utime, seq, c_.camera_id);
     lcm_.publish(c_.features_channel, &msg);
     ++frames_;
     const bool empty = f.corners.empty();
@@ -145,9 +150,16 @@ class Publisher {
 // Each IMAGE is processed as it arrives, keeping its seq, so that replaying a log reproduces its features.
 struct ImageInput {
   VisionPipeline& pipeline;
-  Publisher& out;
+  FeatureOutput& out;
   long refused = 0;
-  void on_image(const lcm::ReceiveBuffer*, const std::string&, const image_t* m) {
+  RateLimitedLog log{"esm-vision"};
+  void on_image(const image_t& msg) {
+    const image_t* m = &msg;
+    if (const std::string problem = image_problem(msg); !problem.empty()) {
+      ++refused;
+      log.report("refusing image " + std::to_string(msg.seq) + ": " + problem, monotonic_ns());
+      return;
+    }
     RawFrame raw;
     raw.utime = m->utime;
     raw.width = m->width;
@@ -158,15 +170,7 @@ struct ImageInput {
       case image_t::PIXEL_FORMAT_GRAY8: raw.format = PixelFormat::grey8; break;
       case image_t::PIXEL_FORMAT_RGB8: raw.format = PixelFormat::rgb8; break;
       case image_t::PIXEL_FORMAT_BGR8: raw.format = PixelFormat::bgr8; break;
-      default:
-        std::cerr << "esm-vision: image " << m->seq << " has unknown pixel format " << int(m->pixel_format) << "\n";
-        ++refused;
-        return;
-    }
-    if (m->size < 0 || static_cast<std::size_t>(m->size) != m->data.size()) {
-      std::cerr << "esm-vision: image " << m->seq << ": size disagrees with the bytes sent\n";
-      ++refused;
-      return;
+      default: return;  // image_problem refused every other format
     }
     raw.data = std::span<const std::uint8_t>(m->data.data(), m->data.size());
     out.process(pipeline, frame_from_buffer(raw), m->seq);
@@ -177,10 +181,10 @@ bool out_of_time(const VisionConfig& c, std::int64_t start_ns) {
   return stop_requested() || (c.duration > 0.0 && static_cast<double>(monotonic_ns() - start_ns) * 1e-9 >= c.duration);
 }
 
-int run_render(const VisionConfig& c, const Scene& scene, lcm::LCM& lcm, VisionPipeline& pipeline, Publisher& out) {
+int run_render(const VisionConfig& c, const Scene& scene, lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
   Renderer renderer(c.render);
   LatestPose pose;
-  lcm.subscribe(c.pose_channel, &LatestPose::on_pose, &pose);
+  Receiver<camera_pose_t> poses(lcm, c.pose_channel, "esm-vision", [&pose](const camera_pose_t& m) { pose.on_pose(m); });
   const std::int64_t start_ns = monotonic_ns();
   PeriodicSchedule schedule(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
   std::int64_t rendered_utime = -1, seq = 0, waiting_reported = 0;
@@ -205,16 +209,16 @@ int run_render(const VisionConfig& c, const Scene& scene, lcm::LCM& lcm, VisionP
   return 0;
 }
 
-int run_lcm_images(const VisionConfig& c, lcm::LCM& lcm, VisionPipeline& pipeline, Publisher& out) {
+int run_lcm_images(const VisionConfig& c, lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
   ImageInput input{pipeline, out};
-  lcm.subscribe(c.image_channel, &ImageInput::on_image, &input);
+  Receiver<image_t> images(lcm, c.image_channel, "esm-vision", [&input](const image_t& m) { input.on_image(m); });
   const std::int64_t start_ns = monotonic_ns();
   while (!out_of_time(c, start_ns)) lcm.handleTimeout(100);
   std::cerr << "esm-vision: " << out.frames() << " images processed, " << input.refused << " refused\n";
   return 0;
 }
 
-int run_source(const VisionConfig& c, ImageSource& source, VisionPipeline& pipeline, Publisher& out) {
+int run_source(const VisionConfig& c, ImageSource& source, VisionPipeline& pipeline, FeatureOutput& out) {
   const std::int64_t start_ns = monotonic_ns();
   std::optional<PeriodicSchedule> schedule;
   if (c.rate > 0.0) schedule.emplace(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
@@ -249,7 +253,7 @@ int run(const VisionConfig& c) {
       return 1;
     }
     install_stop_handlers();
-    Publisher out(lcm, c);
+    FeatureOutput out(lcm, c);
     std::cerr << "esm-vision: source " << c.source << ", features on " << c.features_channel
               << (c.publish_images ? ", images on " + c.image_channel : std::string()) << "\n";
     if (c.source == "render") return run_render(c, scene, lcm, pipeline, out);

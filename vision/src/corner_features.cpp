@@ -23,9 +23,9 @@ TagSizes tag_sizes(const Scene& scene, const std::string& family) {
   return sizes;
 }
 
-const CornerFeature* FrameFeatures::find(const CornerKey& key) const {
+const FeaturePoint* ImageFeatures::find(const CornerKey& key) const {
   auto it = std::lower_bound(corners.begin(), corners.end(), key,
-                             [](const CornerFeature& c, const CornerKey& k) { return c.key < k; });
+                             [](const FeaturePoint& c, const CornerKey& k) { return c.key < k; });
   return it != corners.end() && it->key == key ? &*it : nullptr;
 }
 
@@ -65,9 +65,9 @@ Eigen::Isometry3d refine_pose(Eigen::Isometry3d T_camera_tag, const std::vector<
 
 }  // namespace
 
-FrameFeatures corner_features(const std::vector<TagDetection>& detections, const TagSizes& sizes,
+ImageFeatures corner_features(const std::vector<TagDetection>& detections, const TagSizes& sizes,
                               const CameraCalibration& camera) {
-  FrameFeatures out;
+  ImageFeatures out;
   std::map<int, int> seen;
   for (const TagDetection& d : detections) ++seen[d.id];
   for (const auto& [id, count] : seen) {
@@ -129,7 +129,7 @@ FrameFeatures corner_features(const std::vector<TagDetection>& detections, const
       squared += e.dot(e);
       const Eigen::Vector3d p = tag.T_camera_tag * Eigen::Vector3d(object[k].x, object[k].y, object[k].z);
       const cv::Point2d& n = normalised[4 * t + k];
-      out.corners.push_back({{d.id, k}, d.corners_px[k], Eigen::Vector2d(n.x, n.y), p.z()});
+      out.corners.push_back({{d.id, k}, d.corners_px[k].x(), d.corners_px[k].y(), n.x, n.y, p.z()});
     }
     tag.reprojection_error_px = std::sqrt(squared / 4.0);
     out.tags.push_back(tag);
@@ -139,13 +139,13 @@ FrameFeatures corner_features(const std::vector<TagDetection>& detections, const
   return out;
 }
 
-std::optional<PointFeatures> point_features(const FrameFeatures& frame, std::span<const CornerKey> keys) {
+std::optional<PointFeatures> point_features(const ImageFeatures& frame, std::span<const CornerKey> keys) {
   PointFeatures features(static_cast<Eigen::Index>(keys.size()));
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    const CornerFeature* c = frame.find(keys[i]);
+    const FeaturePoint* c = frame.find(keys[i]);
     if (!c) return std::nullopt;
-    features.xy.col(static_cast<Eigen::Index>(i)) = c->normalised;
-    features.depth(static_cast<Eigen::Index>(i)) = c->depth;
+    features.xy.col(static_cast<Eigen::Index>(i)) = c->normalised();
+    features.depth(static_cast<Eigen::Index>(i)) = c->z;
   }
   return features;
 }

@@ -19,7 +19,7 @@ VisionPipeline::VisionPipeline(const CameraCalibration& camera, TagSizes sizes, 
 VisionPipeline::VisionPipeline(const Scene& scene, const AprilTagOptions& options)
     : VisionPipeline(scene.camera, tag_sizes(scene, options.family), options) {}
 
-FrameFeatures VisionPipeline::process(const Frame& frame) {
+ImageFeatures VisionPipeline::process(const Frame& frame) {
   std::vector<std::string> notes = frame.notes;
   std::string problem = frame.problem;
   cv::Mat grey = frame.grey;
@@ -32,14 +32,14 @@ FrameFeatures VisionPipeline::process(const Frame& frame) {
   }
   if (problem.empty() && grey.empty()) problem = "empty image";
   if (!problem.empty()) {
-    FrameFeatures out;
+    ImageFeatures out;
     out.utime = frame.utime;
     out.name = frame.name;
     out.problem = problem;
     out.notes = notes;
     return out;
   }
-  FrameFeatures out = corner_features(detector_.detect(grey), sizes_, camera_);
+  ImageFeatures out = corner_features(detector_.detect(grey), sizes_, camera_);
   out.utime = frame.utime;
   out.name = frame.name;
   out.notes.insert(out.notes.begin(), notes.begin(), notes.end());

@@ -26,7 +26,7 @@
 
 #include "esm/camera.hpp"
 #include "esm/camera_calibration.hpp"
-#include "esm/corner_key.hpp"
+#include "esm/feature_point.hpp"
 #include "esm/point_features.hpp"
 
 namespace esm {

@@ -14,7 +14,7 @@
 
 #include "esm/apriltag_detector.hpp"
 #include "esm/camera_calibration.hpp"
-#include "esm/corner_key.hpp"
+#include "esm/feature_point.hpp"
 #include "esm/point_features.hpp"
 #include "esm/scene.hpp"
 
@@ -32,13 +32,6 @@ struct TagSizes {
 // The scene's tags of this family.
 TagSizes tag_sizes(const Scene& scene, const std::string& family);
 
-struct CornerFeature {
-  CornerKey key;
-  Eigen::Vector2d pixel;       // as detected
-  Eigen::Vector2d normalised;  // (x, y) after undistortion (cv::undistortPoints)
-  double depth = 0.0;          // Z (m) in the camera frame, from the tag's pose
-};
-
 struct TagObservation {
   int id = 0;
   double side = 0.0;
@@ -48,27 +41,29 @@ struct TagObservation {
   float decision_margin = 0.0f;
 };
 
-struct FrameFeatures {
+// The features of one image: each corner's normalised coordinates come from cv::undistortPoints and
+// its depth from the tag's pose.
+struct ImageFeatures {
   std::int64_t utime = 0;
   std::string name;
   std::vector<TagObservation> tags;    // sorted by id
-  std::vector<CornerFeature> corners;  // sorted by key
+  std::vector<FeaturePoint> corners;  // sorted by key
   int unknown_ids = 0;    // detections of ids not in the tag table, ignored
   int duplicate_ids = 0;  // detections dropped because their id was seen more than once
   std::string problem;    // why the frame gave no features (unreadable, empty); empty otherwise
   std::vector<std::string> notes;  // what was converted or dropped on the way
 
-  const CornerFeature* find(const CornerKey& key) const;
+  const FeaturePoint* find(const CornerKey& key) const;
 };
 
 // The features of these detections. Pose: cv::solvePnP with SOLVEPNP_IPPE_SQUARE on the undistorted
 // corners, refined by Gauss-Newton on the reprojection error. An id detected twice is dropped altogether, since which
 // one is the tag is unknowable.
-FrameFeatures corner_features(const std::vector<TagDetection>& detections, const TagSizes& sizes,
+ImageFeatures corner_features(const std::vector<TagDetection>& detections, const TagSizes& sizes,
                               const CameraCalibration& camera);
 
 // The features for these keys, in their order, or nullopt if one of them was not seen: the
 // current features matching desired ones from features_seen_from (scene.hpp).
-std::optional<PointFeatures> point_features(const FrameFeatures& frame, std::span<const CornerKey> keys);
+std::optional<PointFeatures> point_features(const ImageFeatures& frame, std::span<const CornerKey> keys);
 
 }  // namespace esm

@@ -1,6 +1,6 @@
 #pragma once
 // The vision pipeline: frame -> AprilTag detections -> corner features. It never throws on a bad
-// frame: the problem lands in FrameFeatures::problem and the next frame is processed as usual.
+// frame: the problem lands in ImageFeatures::problem and the next frame is processed as usual.
 
 #include "esm/apriltag_detector.hpp"
 #include "esm/camera_calibration.hpp"
@@ -17,7 +17,7 @@ class VisionPipeline {
   // The scene's camera and its tags of options.family.
   explicit VisionPipeline(const Scene& scene, const AprilTagOptions& options = {});
 
-  FrameFeatures process(const Frame& frame);
+  ImageFeatures process(const Frame& frame);
 
   const CameraCalibration& camera() const { return camera_; }
 

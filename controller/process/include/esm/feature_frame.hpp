@@ -7,19 +7,12 @@
 #include <cstdint>
 #include <string_view>
 
-#include "esm/corner_key.hpp"
+#include "esm/feature_point.hpp"
 
 namespace esm {
 
 // Points one frame can hold: 64 tags. The configured limit (ControllerConfig::max_points) is lower.
 inline constexpr int kFrameCapacity = 256;
-
-struct FeaturePoint {
-  CornerKey key;
-  double u = 0.0, v = 0.0;  // px
-  double x = 0.0, y = 0.0;  // normalised, camera frame
-  double z = 0.0;           // m, depth
-};
 
 enum class FrameProblem {
   none,

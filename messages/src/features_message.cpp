@@ -1,18 +1,18 @@
 #include "esm/features_message.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace esm {
 namespace {
 
-FrameProblem check_point(const FeaturePoint& p) {
-  if (p.key.corner < 0 || p.key.corner > 3) return FrameProblem::bad_corner;
-  if (!std::isfinite(p.u) || !std::isfinite(p.v) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-    return FrameProblem::non_finite;
+FrameProblem frame_problem(PointProblem problem) {
+  switch (problem) {
+    case PointProblem::none: return FrameProblem::none;
+    case PointProblem::bad_corner: return FrameProblem::bad_corner;
+    case PointProblem::non_finite: return FrameProblem::non_finite;
+    case PointProblem::non_positive_depth: return FrameProblem::non_positive_depth;
   }
-  if (!(p.z > 0.0)) return FrameProblem::non_positive_depth;
-  return FrameProblem::none;
+  return FrameProblem::non_finite;
 }
 
 // Quadratic, but a frame holds at most kFrameCapacity points and this runs on the LCM thread.
@@ -62,7 +62,7 @@ void frame_from_message(const features_t& msg, std::int64_t arrival_ns, int max_
 
   for (int i = 0; i < msg.n; ++i) {
     const FeaturePoint p = point_from_message(msg.points[static_cast<std::size_t>(i)]);
-    if (const FrameProblem problem = check_point(p); problem != FrameProblem::none) {
+    if (const FrameProblem problem = frame_problem(check_point(p)); problem != FrameProblem::none) {
       frame.problem = problem;
       frame.n = 0;
       return;

@@ -5,6 +5,29 @@
 #include "esm/features_message.hpp"
 
 namespace esm {
+namespace {
+
+constexpr bool same(TwistStatus s, std::int8_t constant) { return static_cast<std::int8_t>(s) == constant; }
+static_assert(same(TwistStatus::ok, twist_t::STATUS_OK));
+static_assert(same(TwistStatus::rank_deficient, twist_t::STATUS_RANK_DEFICIENT));
+static_assert(same(TwistStatus::conundrum, twist_t::STATUS_CONUNDRUM));
+static_assert(same(TwistStatus::no_features, twist_t::STATUS_NO_FEATURES));
+static_assert(same(TwistStatus::stale, twist_t::STATUS_STALE));
+static_assert(same(TwistStatus::too_few_points, twist_t::STATUS_TOO_FEW_POINTS));
+static_assert(same(TwistStatus::malformed, twist_t::STATUS_MALFORMED));
+static_assert(same(TwistStatus::non_finite_input, twist_t::STATUS_NON_FINITE_INPUT));
+static_assert(same(TwistStatus::non_positive_depth, twist_t::STATUS_NON_POSITIVE_DEPTH));
+static_assert(same(TwistStatus::singular, twist_t::STATUS_SINGULAR));
+static_assert(same(TwistStatus::non_finite_output, twist_t::STATUS_NON_FINITE_OUTPUT));
+
+constexpr bool same(ControllerState s, std::int8_t constant) { return static_cast<std::int8_t>(s) == constant; }
+static_assert(same(ControllerState::waiting, controller_status_t::STATE_WAITING));
+static_assert(same(ControllerState::servoing, controller_status_t::STATE_SERVOING));
+static_assert(same(ControllerState::converged, controller_status_t::STATE_CONVERGED));
+static_assert(same(ControllerState::stale, controller_status_t::STATE_STALE));
+static_assert(same(ControllerState::fault, controller_status_t::STATE_FAULT));
+
+}  // namespace
 
 void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t seq, twist_t& msg) {
   msg.utime = utime;
@@ -16,6 +39,37 @@ void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t
     msg.omega[i] = tick.twist(3 + i);
   }
   msg.status = static_cast<std::int8_t>(tick.status);
+}
+
+void fill_status_message(const TickResult& tick, const LoopSummary& timing, const LoopCounters& counters,
+                         std::int64_t utime, controller_status_t& msg) {
+  const StepResult& step = *tick.step;
+  msg.utime = utime;
+  msg.state = static_cast<std::int8_t>(tick.state);
+  msg.twist_status = static_cast<std::int8_t>(tick.status);
+  const std::string_view words =
+      step.problem != FrameProblem::none && tick.status != TwistStatus::stale ? describe(step.problem) : describe(tick.status);
+  msg.message.assign(words.data(), words.size());
+  msg.features_seq = step.features_seq;
+  msg.features_age = tick.features_age;
+  msg.error_norm = step.error_norm;
+  msg.error_px_max = step.error_px_max;
+  msg.error_px_rms = step.error_px_rms;
+  msg.points_seen = step.points_seen;
+  msg.points_used = step.points_used;
+  msg.ticks = counters.ticks;
+  msg.period_mean = timing.period_mean;
+  msg.period_min = timing.period_min;
+  msg.period_max = timing.period_max;
+  msg.jitter_p99 = timing.jitter_p99;
+  msg.deadline_misses = counters.deadline_misses;
+  msg.step_time_mean = timing.step_time_mean;
+  msg.step_time_max = timing.step_time_max;
+}
+
+std::string_view describe_state(std::int8_t state) {
+  if (state < controller_status_t::STATE_WAITING || state > controller_status_t::STATE_FAULT) return "unknown state";
+  return describe(static_cast<ControllerState>(state));
 }
 
 controller_config_t config_message(const ControllerConfig& c, std::int64_t controller_id, std::int64_t utime) {

@@ -1,0 +1,47 @@
+#pragma once
+// One measured point feature: a tag corner named by its key, in pixels, in normalised camera
+// coordinates and with its depth. The one type for a corner everywhere: the detector's output, the
+// desired features, the controller's input and the messages (feature_point_t carries the same numbers).
+//
+// Frames and pixels as in camera.hpp: camera frame x right, y down, z along the optical axis; pixel
+// centres at integer coordinates.
+
+#include <compare>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace esm {
+
+// (tag id, corner index 0-3), in AprilTag's corner order (scene.hpp). Features from the scene and
+// from the detector are matched by this key.
+struct CornerKey {
+  int tag_id = 0;
+  int corner = 0;
+
+  friend auto operator<=>(const CornerKey&, const CornerKey&) = default;
+};
+
+struct FeaturePoint {
+  CornerKey key;
+  double u = 0.0, v = 0.0;  // px, as detected (distorted image)
+  double x = 0.0, y = 0.0;  // normalised X/Z, Y/Z in the camera frame, undistorted
+  double z = 0.0;           // m, depth along the optical axis
+
+  Eigen::Vector2d pixel() const { return {u, v}; }
+  Eigen::Vector2d normalised() const { return {x, y}; }
+};
+
+// What makes a single point unusable, whoever sent it. Checked once, here, for the desired features,
+// the features messages and the teach file.
+enum class PointProblem {
+  none,
+  bad_corner,          // a corner index outside 0..3
+  non_finite,          // NaN or infinity in a coordinate or a depth
+  non_positive_depth,  // Z <= 0: on or behind the camera
+};
+
+PointProblem check_point(const FeaturePoint& point);
+std::string_view describe(PointProblem problem);
+
+}  // namespace esm

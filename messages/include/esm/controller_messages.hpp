@@ -1,0 +1,38 @@
+#pragma once
+// Between the controller's values and its LCM messages: the twist of a tick (twist_t), the loop's
+// status (controller_status_t), and the configuration a log needs to recompute the twists
+// (controller_config_t). The C++ status enums are tied to the generated constants here, at compile time.
+
+#include <cstdint>
+
+#include "esm/controller_config.hpp"
+#include "esm/controller_config_t.hpp"
+#include "esm/controller_core.hpp"
+#include "esm/controller_status_t.hpp"
+#include "esm/loop_statistics.hpp"
+#include "esm/twist_t.hpp"
+
+namespace esm {
+
+// Fills msg in place from a tick; msg.law is left as it is, so the loop never touches a string.
+void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t seq, twist_t& msg);
+
+// Fills msg in place from a tick and the loop's timing; msg.law, controller_id and period_nominal are
+// set once by the caller, and msg.message is assigned within its reserved capacity.
+struct LoopCounters {
+  std::int64_t ticks = 0;
+  std::int64_t deadline_misses = 0;
+};
+void fill_status_message(const TickResult& tick, const LoopSummary& timing, const LoopCounters& counters,
+                         std::int64_t utime, controller_status_t& msg);
+
+// The words for a controller_status_t state, "unknown state" for a value outside STATE_*.
+std::string_view describe_state(std::int8_t state);
+
+controller_config_t config_message(const ControllerConfig& config, std::int64_t controller_id, std::int64_t utime);
+
+// The configuration a message describes. Throws std::invalid_argument when the law is unknown or the
+// configuration does not validate.
+ControllerConfig config_from_message(const controller_config_t& msg);
+
+}  // namespace esm
