@@ -1,0 +1,4 @@
+esm_add_test(test_messages
+  SOURCES safe_decode_test.cpp log_reader_test.cpp
+  LIBS esm_messages
+  LABELS unit)
