@@ -1,8 +1,10 @@
 #include "esm/flag_parser.hpp"
 
 #include <charconv>
+#include <set>
+
+#include <CLI/CLI.hpp>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -101,89 +103,89 @@ void FlagParser::add_custom(std::string name, std::string value_name, std::strin
                     std::move(set)});
 }
 
-FlagParser::Flag* FlagParser::find(std::string_view name) {
-  for (Flag& f : flags_) {
-    if (f.name == name) return &f;
-  }
-  return nullptr;
-}
+namespace {
 
-void FlagParser::apply(Flag& flag, std::string_view value, std::string_view where) {
-  try {
-    flag.set(value);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(std::string(where) + "--" + flag.name + ": " + e.what());
-  }
-}
-
-void FlagParser::apply_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the configuration file '" + path + "'");
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::string_view text = line;
-    text = trim(text.substr(0, text.find('#')));
-    if (text.empty()) continue;
-    const auto colon = text.find_first_of(":=");
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    if (colon == std::string_view::npos) throw std::invalid_argument(where + "expected 'name: value'");
-    std::string_view name = trim(text.substr(0, colon));
-    if (name.starts_with("--")) name.remove_prefix(2);
-    std::string_view value = trim(text.substr(colon + 1));
-    if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
-    Flag* flag = find(name);
-    if (flag == nullptr || flag->name == "config") {
-      throw std::invalid_argument(where + "unknown setting '" + std::string(name) + "'");
+// "name: value" or "name = value" lines, '#' comments, optional quotes around the value, as the
+// configuration files of the processes have always been written; CLI11 then applies the items with
+// the same rules as flags. A key given twice is refused rather than silently taking the last value.
+class NameValueConfig : public CLI::ConfigBase {
+ public:
+  std::vector<CLI::ConfigItem> from_config(std::istream& input) const override {
+    std::vector<CLI::ConfigItem> items;
+    std::set<std::string> seen;
+    std::string line;
+    for (int number = 1; std::getline(input, line); ++number) {
+      std::string_view text = line;
+      text = trim(text.substr(0, text.find('#')));
+      if (text.empty()) continue;
+      const auto separator = text.find_first_of(":=");
+      const std::string where = "line " + std::to_string(number) + ": ";
+      if (separator == std::string_view::npos) throw CLI::ConfigError(where + "expected 'name: value'");
+      std::string_view name = trim(text.substr(0, separator));
+      if (name.starts_with("--")) name.remove_prefix(2);
+      std::string_view value = trim(text.substr(separator + 1));
+      if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+      if (!seen.insert(std::string(name)).second) {
+        throw CLI::ConfigError(where + "'" + std::string(name) + "' is set twice in the file");
+      }
+      CLI::ConfigItem item;
+      item.name = std::string(name);
+      item.inputs = {std::string(value)};
+      items.push_back(std::move(item));
     }
-    apply(*flag, value, where);
+    return items;
   }
+};
+
+}  // namespace
+
+FlagParser::~FlagParser() = default;
+FlagParser::FlagParser(FlagParser&&) noexcept = default;
+FlagParser& FlagParser::operator=(FlagParser&&) noexcept = default;
+
+// A fresh CLI11 application over the declared flags, so that parse() can be called again.
+std::unique_ptr<CLI::App> FlagParser::command_line(std::vector<std::string>& positionals) const {
+  auto app = std::make_unique<CLI::App>(summary_, program_);
+  app->set_help_flag();  // usage comes from print_usage, in the project's own layout
+  app->config_formatter(std::make_shared<NameValueConfig>());
+  app->allow_config_extras(CLI::config_extras_mode::error);
+  app->set_config("--config", "", "configuration file")
+      ->check(CLI::ExistingFile)
+      ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+  for (const Flag& f : flags_) {
+    CLI::Option* option = f.is_switch ? app->add_flag("--" + f.name, f.help) : app->add_option("--" + f.name, f.help);
+    option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  }
+  if (positional_) app->add_option(positional_->value_name, positionals, positional_->help);
+  return app;
 }
 
 std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
-  struct Setting {
-    Flag* flag;
-    std::string value;
-  };
-  std::vector<Setting> settings;
-  std::vector<std::string> positionals;
-  std::string config_file;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      std::string_view arg = argv[i];
-      if (arg == "-h" || arg == "--help") {
-        print_usage(std::cout);
-        return 0;
-      }
-      if (!arg.starts_with("--")) {
-        if (!positional_) throw std::invalid_argument("unexpected argument '" + std::string(arg) + "'");
-        positionals.emplace_back(arg);
-        continue;
-      }
-      arg.remove_prefix(2);
-      std::optional<std::string_view> value;
-      if (const auto eq = arg.find('='); eq != std::string_view::npos) {
-        value = arg.substr(eq + 1);
-        arg = arg.substr(0, eq);
-      }
-      if (arg == "config") {
-        if (!value) {
-          if (i + 1 >= argc) throw std::invalid_argument("--config needs a file");
-          value = argv[++i];
-        }
-        config_file = std::string(*value);
-        continue;
-      }
-      Flag* flag = find(arg);
-      if (flag == nullptr) throw std::invalid_argument("unknown flag --" + std::string(arg));
-      if (!value && !flag->is_switch) {
-        if (i + 1 >= argc) throw std::invalid_argument("--" + flag->name + " needs a value");
-        value = argv[++i];
-      }
-      settings.push_back({flag, std::string(value.value_or(""))});
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      print_usage(std::cout);
+      return 0;
     }
-    if (!config_file.empty()) apply_file(config_file);
-    for (Setting& s : settings) apply(*s.flag, s.value, "");
+  }
+  std::vector<std::string> positionals;
+  const std::unique_ptr<CLI::App> app = command_line(positionals);
+  try {
+    app->parse(argc, argv);
+    for (Flag& f : flags_) {
+      const CLI::Option* option = app->get_option("--" + f.name);
+      if (option->count() == 0) continue;
+      const std::string value = f.is_switch ? (option->as<bool>() ? "true" : "false") : option->results().back();
+      try {
+        f.set(value);
+      } catch (const std::exception& e) {
+        throw std::invalid_argument("--" + f.name + ": " + e.what());
+      }
+    }
     if (positional_) *positional_->target = std::move(positionals);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << program_ << ": " << e.what() << "\n(see " << program_ << " --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << program_ << ": " << e.what() << "\n(see " << program_ << " --help)\n";
     return 2;

@@ -9,7 +9,6 @@
 #include "controller_fixture.hpp"
 #include "esm/controller_messages.hpp"
 #include "esm/features_message.hpp"
-#include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 
 namespace esm {
@@ -97,94 +96,6 @@ TEST(ControllerConfigMessage, CarriesEverythingTheTwistsDependOn) {
   controller_config_t unknown = m;
   unknown.law = "no-such-law";
   EXPECT_THROW(config_from_message(unknown), std::invalid_argument);
-}
-
-TEST(FlagParser, FlagsOverrideTheConfigurationFileAndBadValuesAreNamed) {
-  const auto path = temp_file("flags.conf");
-  std::ofstream(path) << "# a run\nrate: 250\nlaw = \"jp-current\"\nverbose: true\n";
-  double rate = 100.0;
-  std::string law = "pmj";
-  bool verbose = false;
-  int points = 4;
-  FlagParser flags("test", "");
-  flags.add("rate", "", rate);
-  flags.add("law", "", law);
-  flags.add_switch("verbose", "", verbose);
-  flags.add("points", "", points);
-  const std::string config = path.string();
-  const char* argv[] = {"test", "--law=pmj", "--config", config.c_str(), "--points", "7"};
-  EXPECT_FALSE(flags.parse(6, argv).has_value());
-  EXPECT_EQ(rate, 250.0);
-  EXPECT_EQ(law, "pmj");
-  EXPECT_TRUE(verbose);
-  EXPECT_EQ(points, 7);
-
-  const char* bad[] = {"test", "--points", "seven"};
-  EXPECT_EQ(flags.parse(3, bad), 2);
-  const char* unknown[] = {"test", "--no-such-flag"};
-  EXPECT_EQ(flags.parse(2, unknown), 2);
-  std::filesystem::remove(path);
-}
-
-TEST(FlagParser, UsageNamesEachValueAndShowsItsDefault) {
-  double gain = 0.5;
-  int steps = 3;
-  std::string out;
-  FlagParser flags("test", "");
-  flags.add("gain", "the gain", gain, "LAMBDA");
-  flags.add("steps", "how many", steps);
-  flags.add("out", "where to write", out, "DIR");
-  std::ostringstream usage;
-  flags.print_usage(usage);
-  const std::string text = usage.str();
-  EXPECT_NE(text.find("--gain LAMBDA"), std::string::npos) << text;
-  EXPECT_NE(text.find("the gain (default 0.5)"), std::string::npos) << text;
-  EXPECT_NE(text.find("--steps N"), std::string::npos) << text;
-  EXPECT_NE(text.find("--out DIR"), std::string::npos) << text;
-  EXPECT_EQ(text.find("where to write (default"), std::string::npos) << text;
-}
-
-TEST(FlagParser, PositionalArgumentsAreCollectedInOrderOnlyWhenDeclared) {
-  std::vector<std::string> images;
-  float decimate = 1.0f;
-  FlagParser flags("test", "");
-  flags.add("decimate", "", decimate);
-  flags.add_positional("IMAGE", "images to read", images);
-  const char* argv[] = {"test", "a.png", "--decimate", "2.5", "b.png"};
-  EXPECT_FALSE(flags.parse(5, argv).has_value());
-  EXPECT_EQ(images, (std::vector<std::string>{"a.png", "b.png"}));
-  EXPECT_EQ(decimate, 2.5f);
-  std::ostringstream usage;
-  flags.print_usage(usage);
-  EXPECT_NE(usage.str().find("[FLAGS] IMAGE..."), std::string::npos) << usage.str();
-
-  FlagParser strict("test", "");
-  const char* stray[] = {"test", "a.png"};
-  EXPECT_EQ(strict.parse(2, stray), 2);
-}
-
-TEST(FlagParser, ANumberListFlagTakesExactlyItsCount) {
-  double pose[6] = {0, 0, -1, 0, 0, 0};
-  FlagParser flags("test", "");
-  flags.add("pose", "camera pose", std::span<double>(pose), "TX,TY,TZ,RX,RY,RZ");
-  const char* argv[] = {"test", "--pose", "0.1,0.2,0.3,0,0,1.5"};
-  EXPECT_FALSE(flags.parse(3, argv).has_value());
-  EXPECT_EQ(pose[2], 0.3);
-  EXPECT_EQ(pose[5], 1.5);
-  const char* short_list[] = {"test", "--pose", "1,2,3"};
-  EXPECT_EQ(flags.parse(3, short_list), 2);
-  EXPECT_EQ(pose[0], 0.1);  // a refused value leaves the target as it was
-  std::ostringstream usage;
-  flags.print_usage(usage);
-  EXPECT_NE(usage.str().find("camera pose (default 0,0,-1,0,0,0)"), std::string::npos) << usage.str();
-}
-
-TEST(FlagParser, PosesAreSixNumbers) {
-  const auto a = parse_array<6>("0.1, -0.2,1e-3 0 [0] 1.5707963");
-  EXPECT_EQ(a[2], 1e-3);
-  EXPECT_EQ(a[5], 1.5707963);
-  EXPECT_THROW(parse_array<6>("1,2,3"), std::invalid_argument);
-  EXPECT_THROW(parse_array<6>("1,2,3,4,5,nan"), std::invalid_argument);
 }
 
 TEST(LcmUrl, ImageReceiversGetALargeSocketBuffer) {

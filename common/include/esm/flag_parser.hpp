@@ -1,7 +1,9 @@
 #pragma once
-// Command-line flags of the processes: --name value, --name=value, and --config FILE whose lines are
-// "name: value" or "name = value" ('#' starts a comment). The command line overrides the file, so a
-// configuration file holds the defaults of a run and flags its variations.
+// Command-line flags of the processes, parsed by CLI11: --name value, --name=value, and --config FILE
+// whose lines are "name: value" or "name = value" ('#' starts a comment). The command line overrides
+// the file, so a configuration file holds the defaults of a run and flags its variations. The same
+// keys work in both places. A file that is not a regular file, a second --config, a key given twice
+// in a file, an unknown key or an unreadable value is refused with a message naming it.
 //
 // Each flag writes straight into a field of the process's configuration struct; the process then
 // validates that struct once. parse() prints usage for --help and a clear message for a bad flag.
@@ -10,17 +12,25 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace esm {
 
 class FlagParser {
  public:
   FlagParser(std::string program, std::string summary);
+  ~FlagParser();
+  FlagParser(FlagParser&&) noexcept;
+  FlagParser& operator=(FlagParser&&) noexcept;
 
   // value_name stands for the value in the usage ("--out DIR"); the default shown is the target's value.
   void add(std::string name, std::string help, double& target, std::string value_name = "X");
@@ -49,9 +59,7 @@ class FlagParser {
     bool is_switch = false;
     std::function<void(std::string_view)> set;
   };
-  Flag* find(std::string_view name);
-  void apply(Flag& flag, std::string_view value, std::string_view where);
-  void apply_file(const std::string& path);
+  std::unique_ptr<CLI::App> command_line(std::vector<std::string>& positionals) const;
 
   std::string program_, summary_;
   std::vector<Flag> flags_;
