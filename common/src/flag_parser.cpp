@@ -183,6 +183,12 @@ std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
       }
     }
     if (positional_) *positional_->target = std::move(positionals);
+  } catch (const CLI::ExtrasError&) {
+    const std::string first = app->remaining().empty() ? std::string() : app->remaining().front();
+    std::cerr << program_ << ": "
+              << (first.starts_with("-") ? "unknown flag " + first : "unexpected argument '" + first + "'")
+              << "\n(see " << program_ << " --help)\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::cerr << program_ << ": " << e.what() << "\n(see " << program_ << " --help)\n";
     return 2;
