@@ -26,6 +26,8 @@ set(ESM_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/esmservo)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # Found once here: Debian's apriltag export set refuses a second find_package in a sibling folder.
 find_package(apriltag REQUIRED)
 

@@ -6,6 +6,7 @@ add_library(esm_common
   src/process_clock.cpp
   src/stop_signal.cpp
   src/data_files.cpp
-  src/rate_limited_log.cpp)
+  src/rate_limited_log.cpp
+  src/csv_writer.cpp)
 target_include_directories(esm_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(esm_common PRIVATE esm_warnings)
+target_link_libraries(esm_common PRIVATE CLI11::CLI11 esm_warnings)

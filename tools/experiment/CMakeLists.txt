@@ -18,4 +18,4 @@ add_executable(esm-experiment
   cli/ibvs_command.cpp
   cli/sweep_command.cpp
   cli/convergence_command.cpp)
-target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_common esm_messages esm_warnings)
+target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_common nlohmann_json::nlohmann_json esm_warnings)

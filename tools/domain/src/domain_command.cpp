@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "esm/csv_writer.hpp"
 #include "esm/domain_study.hpp"
 #include "esm/flag_parser.hpp"
 
@@ -17,26 +18,20 @@ namespace esm {
 namespace {
 
 void write_csv(const std::string& path, const DomainOptions& options, const std::vector<DomainRecord>& records) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << "law,sweep,sample,angle,translation,converged,failure,iterations,path_ratio,max_abs_tz\n";
-  out << std::setprecision(10);
+  CsvWriter out(path, {"law", "sweep", "sample", "angle", "translation", "converged", "failure", "iterations",
+                       "path_ratio", "max_abs_tz"});
   for (const DomainRecord& r : records) {
-    out << r.law->info.name << ',' << sweep_name(options.sweep) << ',' << r.sample << ',' << r.angle << ','
-        << r.translation << ',' << (r.converged ? 1 : 0) << ',' << failure_name(r.failure) << ',' << r.iterations
-        << ',' << r.path_ratio << ',' << r.max_abs_tz << '\n';
+    out.row(r.law->info.name, sweep_name(options.sweep), r.sample, r.angle, r.translation, r.converged,
+            failure_name(r.failure), r.iterations, r.path_ratio, r.max_abs_tz);
   }
 }
 
 void write_summary(const std::string& path, const DomainOptions& options, const std::vector<DomainRecord>& records) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << "law,sweep,perturbation,runs,success_rate,wilson_low,wilson_high,median_iterations,median_path_ratio\n";
-  out << std::setprecision(6);
+  CsvWriter out(path, {"law", "sweep", "perturbation", "runs", "success_rate", "wilson_low", "wilson_high",
+                       "median_iterations", "median_path_ratio"});
   for (const LawSummary& s : summarise(records)) {
-    out << s.law->info.name << ',' << sweep_name(options.sweep) << ",\"" << describe(options.perturbation) << "\"," << s.runs
-        << ',' << s.success.rate << ',' << s.success.low << ',' << s.success.high << ',' << s.median_iterations << ','
-        << s.median_path_ratio << '\n';
+    out.row(s.law->info.name, sweep_name(options.sweep), describe(options.perturbation), s.runs, s.success.rate,
+            s.success.low, s.success.high, s.median_iterations, s.median_path_ratio);
   }
 }
 

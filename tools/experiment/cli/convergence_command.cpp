@@ -1,3 +1,4 @@
+#include <optional>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
@@ -6,6 +7,7 @@
 #include "commands.hpp"
 #include "esm/least_squares_laws.hpp"
 #include "esm/convergence_order.hpp"
+#include "esm/csv_writer.hpp"
 #include "io.hpp"
 
 namespace esm::cli {
@@ -48,11 +50,8 @@ int convergence_command(int argc, const char* const* argv) {
   if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw UsageError("--max-iter and --tol must be positive");
   scenario.target = target_from(points);
 
-  std::ofstream csv;
-  if (!csv_path.empty()) {
-    csv = open_output(csv_path);
-    csv << "law,iter,error_norm\n";
-  }
+  std::optional<CsvWriter> csv;
+  if (!csv_path.empty()) csv.emplace(csv_path, std::initializer_list<std::string_view>{"law", "iter", "error_norm"});
   std::cout << "| law | paper | steps to 1e-12 | final error | order q | first errors |\n"
             << "|---|---|---|---|---|---|\n";
   std::vector<IbvsSample> trajectory;
@@ -64,7 +63,7 @@ int convergence_command(int argc, const char* const* argv) {
     errors.clear();
     for (const IbvsSample& s : trajectory) {
       errors.push_back(s.error_norm);
-      if (csv.is_open()) csv << law->info.name << ',' << s.iteration << ',' << s.error_norm << '\n';
+      if (csv) csv->row(law->info.name, s.iteration, s.error_norm);
     }
     std::ostringstream first;
     first << std::scientific << std::setprecision(1);

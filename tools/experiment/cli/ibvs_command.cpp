@@ -33,14 +33,8 @@ int ibvs_command(int argc, const char* const* argv) {
   std::vector<IbvsSample> trajectory;
   const IbvsResult result = run_ibvs(scenario, options, &trajectory);
   if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
-  if (!csv_path.empty()) {
-    std::ofstream out = open_output(csv_path);
-    write_trajectory_csv(out, trajectory);
-  }
-  if (!json_path.empty()) {
-    std::ofstream out = open_output(json_path);
-    write_summary_json(out, law.info.name, result);
-  }
+  if (!csv_path.empty()) write_trajectory_csv(csv_path, trajectory);
+  if (!json_path.empty()) write_summary_json(json_path, law.info.name, result);
   std::cout << law.info.name << ": " << (result.converged ? "converged" : "did not converge") << " after "
             << result.iterations << " steps (" << result.iterations * options.servo.period << " s), |Delta s| "
             << result.initial_error << " -> " << result.final_error << ", max |tz| " << result.max_abs_tz

@@ -1,29 +1,31 @@
 #include "io.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <limits>
+#include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "esm/csv_writer.hpp"
+
 namespace esm::cli {
+
 namespace {
 
-std::string json_number(double value) {
-  if (!std::isfinite(value)) return "null";
-  std::ostringstream out;
-  out << std::setprecision(17) << value;
-  return out.str();
-}
-
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+// The whole field as a finite or infinite number, or nullopt when it is not a number at all.
+std::optional<double> number(const std::string& field) {
+  const auto first = field.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return std::nullopt;
+  const auto last = field.find_last_not_of(" \t\r");
+  const std::string text = field.substr(first, last - first + 1);
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  return value;
 }
 
 }  // namespace
@@ -33,30 +35,25 @@ Eigen::Matrix3Xd read_points_csv(const std::filesystem::path& path) {
   if (!in) throw std::runtime_error("cannot open points file '" + path.string() + "'");
   std::vector<Eigen::Vector3d> points;
   std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const std::string where = path.string() + ":" + std::to_string(number);
+  bool first_row = true;
+  for (int number_of_line = 1; std::getline(in, line); ++number_of_line) {
+    const std::string where = path.string() + ":" + std::to_string(number_of_line);
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     std::istringstream fields(line);
-    Eigen::Vector3d p;
-    std::string field;
-    int count = 0;
-    bool numeric = true;
-    while (std::getline(fields, field, ',')) {
-      std::size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(field, &used);
-      } catch (const std::exception&) {
-        numeric = false;
-      }
-      if (numeric && field.find_first_not_of(" \t\r", used) != std::string::npos) numeric = false;
-      if (numeric && count < 3) p(count) = value;
-      ++count;
+    std::vector<std::optional<double>> values;
+    for (std::string field; std::getline(fields, field, ',');) values.push_back(number(field));
+    const bool header = first_row && std::none_of(values.begin(), values.end(), [](const auto& v) { return v.has_value(); });
+    first_row = false;
+    if (header) continue;
+    if (values.size() != 3 || !values[0] || !values[1] || !values[2]) {
+      throw std::runtime_error(where + ": expected a row X,Y,Z of three numbers, got '" + line + "'");
     }
-    if (!numeric && points.empty() && count == 3) continue;  // a header row
-    if (!numeric || count != 3) throw std::runtime_error(where + ": expected a row X,Y,Z of three numbers, got '" + line + "'");
-    if (!p.allFinite()) throw std::runtime_error(where + ": the coordinates must be finite");
+    const Eigen::Vector3d p(*values[0], *values[1], *values[2]);
+    if (!p.allFinite()) throw std::runtime_error(where + ": the coordinates must be finite, got '" + line + "'");
+    for (const Eigen::Vector3d& q : points) {
+      if (q == p) throw std::runtime_error(where + ": the point " + line + " is listed twice");
+    }
     points.push_back(p);
   }
   if (points.empty()) throw std::runtime_error("points file '" + path.string() + "' has no points");
@@ -65,31 +62,35 @@ Eigen::Matrix3Xd read_points_csv(const std::filesystem::path& path) {
   return out;
 }
 
-std::ofstream open_output(const std::filesystem::path& path) {
+void write_trajectory_csv(const std::filesystem::path& path, const std::vector<IbvsSample>& trajectory) {
+  CsvWriter out(path, {"iter", "t", "error_norm", "tx", "ty", "tz", "rx", "ry", "rz", "vx", "vy", "vz", "wx", "wy",
+                       "wz", "min_depth"});
+  for (const IbvsSample& s : trajectory) {
+    const Vector6d& p = s.pose;
+    const Twist& v = s.twist;
+    out.row(s.iteration, s.time, s.error_norm, p(0), p(1), p(2), p(3), p(4), p(5), v(0), v(1), v(2), v(3), v(4), v(5),
+            s.min_depth);
+  }
+}
+
+void write_summary_json(const std::filesystem::path& path, std::string_view law, const IbvsResult& r) {
+  const auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  const nlohmann::json summary = {
+      {"law", law},
+      {"converged", r.converged},
+      {"iterations", r.iterations},
+      {"final_error", finite(r.final_error)},
+      {"max_abs_tz", finite(r.max_abs_tz)},
+      {"path_length", finite(r.path_length)},
+      {"rotation_path", finite(r.rotation_path)},
+      {"failure", failure_name(r.failure)},
+      {"message", r.message},
+  };
   std::error_code ignored;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ignored);
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  out << std::setprecision(std::numeric_limits<double>::max_digits10);
-  return out;
-}
-
-void write_trajectory_csv(std::ostream& out, const std::vector<IbvsSample>& trajectory) {
-  out << "iter,t,error_norm,tx,ty,tz,rx,ry,rz,vx,vy,vz,wx,wy,wz,min_depth\n";
-  for (const IbvsSample& s : trajectory) {
-    out << s.iteration << ',' << s.time << ',' << s.error_norm;
-    for (int i = 0; i < 6; ++i) out << ',' << s.pose(i);
-    for (int i = 0; i < 6; ++i) out << ',' << s.twist(i);
-    out << ',' << s.min_depth << '\n';
-  }
-}
-
-void write_summary_json(std::ostream& out, std::string_view law, const IbvsResult& r) {
-  out << "{\"law\": " << json_string(law) << ", \"converged\": " << (r.converged ? "true" : "false")
-      << ", \"iterations\": " << r.iterations << ", \"final_error\": " << json_number(r.final_error)
-      << ", \"max_abs_tz\": " << json_number(r.max_abs_tz) << ", \"path_length\": " << json_number(r.path_length)
-      << ", \"rotation_path\": " << json_number(r.rotation_path) << ", \"failure\": " << json_string(failure_name(r.failure))
-      << ", \"message\": " << json_string(r.message) << "}\n";
+  out << summary.dump() << "\n";
 }
 
 }  // namespace esm::cli

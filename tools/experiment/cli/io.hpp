@@ -11,17 +11,16 @@
 
 namespace esm::cli {
 
-// Rows "X,Y,Z" (m, desired camera frame); blank lines, '#' comments and a non-numeric header row
-// are skipped. Throws std::runtime_error naming the file and line of any other problem.
+// Rows "X,Y,Z" (m, desired camera frame); blank lines and '#' comments are skipped, and the first
+// row may be a header if none of its fields is a number. Every other row must be three finite
+// numbers, and the points must be distinct. Throws std::runtime_error naming the file and line.
 Eigen::Matrix3Xd read_points_csv(const std::filesystem::path& path);
 
-// A file for writing, its parent folders made; throws std::runtime_error when that fails.
-std::ofstream open_output(const std::filesystem::path& path);
+// iter,t,error_norm,tx,ty,tz,rx,ry,rz,vx,vy,vz,wx,wy,wz,min_depth (csv_writer.hpp)
+void write_trajectory_csv(const std::filesystem::path& path, const std::vector<IbvsSample>& trajectory);
 
-// iter,t,error_norm,tx,ty,tz,rx,ry,rz,vx,vy,vz,wx,wy,wz,min_depth
-void write_trajectory_csv(std::ostream& out, const std::vector<IbvsSample>& trajectory);
-
-// {"law", "converged", "iterations", "final_error", "max_abs_tz", "path_length", "failure", ...}
-void write_summary_json(std::ostream& out, std::string_view law, const IbvsResult& result);
+// {"law", "converged", "iterations", "final_error", "max_abs_tz", "path_length", "failure", ...}, with
+// null for a non-finite number. Parent folders are made; throws std::runtime_error when it cannot write.
+void write_summary_json(const std::filesystem::path& path, std::string_view law, const IbvsResult& result);
 
 }  // namespace esm::cli

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "esm/least_squares_laws.hpp"
 #include "esm/advance_retreat_study.hpp"
+#include "esm/csv_writer.hpp"
 #include "io.hpp"
 
 namespace esm::cli {
@@ -18,10 +19,9 @@ void write_cost_grid(const std::filesystem::path& path, const Eigen::Matrix3Xd& 
   const Eigen::VectorXd tz = Eigen::VectorXd::LinSpaced(151, -1.5, 0.9);
   const Eigen::VectorXd rz = Eigen::VectorXd::LinSpaced(181, -std::numbers::pi - 0.3, std::numbers::pi + 0.3);
   const Eigen::MatrixXd cost = cost_over_tz_rz(target, tz, rz);
-  std::ofstream out = open_output(path);
-  out << "tz,rz,cost\n";
+  CsvWriter out(path, {"tz", "rz", "cost"});
   for (Eigen::Index i = 0; i < tz.size(); ++i) {
-    for (Eigen::Index j = 0; j < rz.size(); ++j) out << tz(i) << ',' << rz(j) << ',' << cost(i, j) << '\n';
+    for (Eigen::Index j = 0; j < rz.size(); ++j) out.row(tz(i), rz(j), cost(i, j));
   }
 }
 
@@ -54,8 +54,9 @@ int sweep_command(int argc, const char* const* argv) {
   const std::filesystem::path dir(out_dir);
 
   write_cost_grid(dir / "cost_grid.csv", scenario.target);
-  std::ofstream summary = open_output(dir / "summary.csv");
-  summary << "law,rz,converged,iterations,final_error,max_abs_tz,path_length,rotation_path,failure\n";
+  CsvWriter summary(dir / "summary.csv",
+                    {"law", "rz", "converged", "iterations", "final_error", "max_abs_tz", "path_length", "rotation_path",
+                     "failure"});
   std::cout << std::left << std::setw(12) << "law" << std::setw(8) << "rz/deg" << std::setw(11) << "converged"
             << std::setw(7) << "steps" << std::setw(13) << "max|tz|/m" << std::setw(11) << "path/m" << "failure\n";
 
@@ -68,11 +69,9 @@ int sweep_command(int argc, const char* const* argv) {
       scenario.start = tz_rz_pose(0.0, rz);
       const IbvsResult result = run_ibvs(scenario, options, &trajectory);
       if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
-      std::ofstream run = open_output(dir / "runs" / run_name(law->info.name, rz));
-      write_trajectory_csv(run, trajectory);
-      summary << law->info.name << ',' << rz << ',' << (result.converged ? 1 : 0) << ',' << result.iterations << ','
-              << result.final_error << ',' << result.max_abs_tz << ',' << result.path_length << ','
-              << result.rotation_path << ',' << failure_name(result.failure) << '\n';
+      write_trajectory_csv(dir / "runs" / run_name(law->info.name, rz), trajectory);
+      summary.row(law->info.name, rz, result.converged, result.iterations, result.final_error, result.max_abs_tz,
+                  result.path_length, result.rotation_path, failure_name(result.failure));
       std::cout << std::setw(12) << law->info.name << std::setw(8) << std::lround(rz * 180.0 / std::numbers::pi)
                 << std::setw(11) << (result.converged ? "yes" : "no") << std::setw(7) << result.iterations
                 << std::setw(13) << std::setprecision(3) << result.max_abs_tz << std::setw(11) << result.path_length

@@ -1,22 +1,23 @@
+#include <optional>
 #include <iomanip>
 #include <iostream>
 
 #include "commands.hpp"
 #include "esm/least_squares_laws.hpp"
 #include "esm/toy_problem.hpp"
+#include "esm/csv_writer.hpp"
 #include "io.hpp"
 
 namespace esm::cli {
 namespace {
 
 void write_grid(const std::string& path) {
-  std::ofstream out = open_output(path);
-  out << "x,y,cost\n";
+  CsvWriter out(path, {"x", "y", "cost"});
   constexpr int kSteps = 161;
   for (int i = 0; i < kSteps; ++i) {
     for (int j = 0; j < kSteps; ++j) {
       const Eigen::Vector2d x(-2.0 + 4.0 * j / (kSteps - 1), -2.0 + 4.0 * i / (kSteps - 1));
-      out << x.x() << ',' << x.y() << ',' << toy_cost(x) << '\n';
+      out.row(x.x(), x.y(), toy_cost(x));
     }
   }
 }
@@ -52,11 +53,8 @@ int toy_command(int argc, const char* const* argv) {
   } else {
     chosen.push_back(given != nullptr ? given : options.law);
   }
-  std::ofstream csv;
-  if (!csv_path.empty()) {
-    csv = open_output(csv_path);
-    csv << "law,start,iter,x,y,cost\n";
-  }
+  std::optional<CsvWriter> csv;
+  if (!csv_path.empty()) csv.emplace(csv_path, std::initializer_list<std::string_view>{"law", "start", "iter", "x", "y", "cost"});
   if (!grid_path.empty()) write_grid(grid_path);
 
   std::cout << std::left << std::setw(16) << "law" << std::setw(14) << "start" << std::setw(11) << "converged"
@@ -67,11 +65,8 @@ int toy_command(int argc, const char* const* argv) {
     for (std::size_t s = 0; s < starts.size(); ++s) {
       std::vector<Eigen::Vector2d> path;
       const ToyResult result = run_toy(starts[s], options, &path);
-      if (csv.is_open()) {
-        for (std::size_t k = 0; k < path.size(); ++k) {
-          csv << law->info.name << ',' << s << ',' << k << ',' << path[k].x() << ',' << path[k].y() << ','
-              << toy_cost(path[k]) << '\n';
-        }
+      if (csv) {
+        for (std::size_t k = 0; k < path.size(); ++k) csv->row(law->info.name, s, k, path[k].x(), path[k].y(), toy_cost(path[k]));
       }
       std::ostringstream start;
       start << '(' << starts[s].x() << ',' << starts[s].y() << ')';
