@@ -13,6 +13,7 @@ esm_add_test(test_experiment_allocation
   LABELS unit)
 esm_add_test(test_experiment_cli
   SOURCES cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json
   LABELS unit)
 target_compile_definitions(test_experiment_cli PRIVATE ESM_EXPERIMENT_BINARY="$<TARGET_FILE:esm-experiment>")
 add_dependencies(test_experiment_cli esm-experiment)

@@ -1,14 +1,16 @@
 // The esm-experiment binary as a user runs it: its JSON summary and its errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -36,13 +38,6 @@ std::string read(const std::filesystem::path& path) {
   return text.str();
 }
 
-// The value of a top-level field of a flat JSON object, as its text.
-std::string field(const std::string& json, const std::string& name) {
-  const std::regex pattern("\"" + name + "\": (\"[^\"]*\"|[^,}]+)");
-  std::smatch match;
-  return std::regex_search(json, match, pattern) ? match[1].str() : "<missing>";
-}
-
 std::filesystem::path temporary(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("esm_cli_test_" + std::to_string(getpid()) + "_" + name);
 }
@@ -51,17 +46,37 @@ TEST(ExperimentCli, IbvsWritesTheSummaryOfTheRun) {
   const auto json = temporary("summary.json");
   const Outcome outcome = run("ibvs --law mjp --start 0.05,-0.02,0.1,0.05,0.05,0.6 --json " + json.string());
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  const std::string summary = read(json);
+  const nlohmann::json summary = nlohmann::json::parse(read(json));
   std::filesystem::remove(json);
-  EXPECT_EQ(field(summary, "law"), "\"mjp\"");
-  EXPECT_EQ(field(summary, "converged"), "true");
-  EXPECT_EQ(field(summary, "failure"), "\"\"");
-  const int iterations = std::stoi(field(summary, "iterations"));
+  EXPECT_EQ(summary.at("law"), "mjp");
+  EXPECT_EQ(summary.at("converged"), true);
+  EXPECT_EQ(summary.at("failure"), "");
+  const int iterations = summary.at("iterations");
   EXPECT_GT(iterations, 0);
-  EXPECT_LT(std::stod(field(summary, "final_error")), 1e-6);
-  EXPECT_GE(std::stod(field(summary, "max_abs_tz")), 0.1);
-  EXPECT_GT(std::stod(field(summary, "path_length")), 0.0);
+  EXPECT_LT(summary.at("final_error").get<double>(), 1e-6);
+  // The start is 0.1 m along the optical axis from the goal; MJP's path there is the straight one.
+  EXPECT_NEAR(summary.at("max_abs_tz").get<double>(), 0.1, 1e-3);
+  const double straight = std::sqrt(0.05 * 0.05 + 0.02 * 0.02 + 0.1 * 0.1);
+  EXPECT_GT(summary.at("path_length").get<double>(), 0.99 * straight);
+  EXPECT_LT(summary.at("path_length").get<double>(), 1.5 * straight);
   EXPECT_NE(outcome.output.find("after " + std::to_string(iterations) + " steps"), std::string::npos) << outcome.output;
+}
+
+TEST(ExperimentCli, APointsFileRowThatIsNotThreeFiniteDistinctNumbersIsRefusedWithItsLine) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"x,y,z\n0.1,abc,1\n0,0.1,1\n0.1,0.1,1\n", ":2: expected a row X,Y,Z"},
+      {"1e999,0,1\n0,0.1,1\n0.1,0.1,1\n-0.1,0,1\n", ":1: the coordinates must be finite"},
+      {"0,0,1\nx,y,z\n0.1,0.1,1\n-0.1,0,1\n", ":2: expected a row X,Y,Z"},
+      {"0.1,0,1\n0.1,0,1\n0.1,0,1\n0.1,0,1\n", ":2: the point 0.1,0,1 is listed twice"},
+  };
+  const auto path = temporary("points.csv");
+  for (const auto& [content, message] : cases) {
+    std::ofstream(path) << content;
+    const Outcome outcome = run("ibvs --points " + path.string());
+    EXPECT_EQ(outcome.exit_code, 1) << content;
+    EXPECT_NE(outcome.output.find(message), std::string::npos) << content << " -> " << outcome.output;
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(ExperimentCli, MissingPointsFileIsAClearError) {
