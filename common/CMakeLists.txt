@@ -7,6 +7,7 @@ add_library(esm_common
   src/stop_signal.cpp
   src/data_files.cpp
   src/rate_limited_log.cpp
-  src/csv_writer.cpp)
+  src/csv_writer.cpp
+  src/process_main.cpp)
 target_include_directories(esm_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(esm_common PRIVATE CLI11::CLI11 esm_warnings)

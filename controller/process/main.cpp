@@ -31,6 +31,7 @@
 #include "esm/log_reader.hpp"
 #include "esm/loop_statistics.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/process_main.hpp"
 #include "esm/publisher.hpp"
 #include "esm/receiver.hpp"
 #include "esm/stop_signal.hpp"
@@ -98,18 +99,15 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
   if (auto code = flags.parse(argc, argv)) return code;
-  std::optional<std::string> problem;
-  if (!(c.rate > 0.0 && c.rate <= 1000.0)) problem = "--rate must be in (0, 1000] Hz";
-  else if (!(c.camera_rate > 0.0)) problem = "--camera-rate must be positive";
-  else if (!(c.stale_after >= 0.0)) problem = "--stale-after must be non-negative";
-  else if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) problem = "--status-rate must be in (0, --rate]";
-  else if (find_law<6>(c.law) == nullptr) problem = "unknown --law '" + c.law + "'; one of: " + law_names();
-  else if (c.realtime && !(c.priority >= 1 && c.priority <= 99)) problem = "--priority must be in 1..99";
-  else if (!(c.duration >= 0.0)) problem = "--duration must be non-negative";
-  if (problem) {
-    std::cerr << "esm-controller: " << *problem << "\n";
-    return 2;
+  if (!(c.rate > 0.0 && c.rate <= 1000.0)) throw std::invalid_argument("--rate must be in (0, 1000] Hz");
+  if (!(c.camera_rate > 0.0)) throw std::invalid_argument("--camera-rate must be positive");
+  if (!(c.stale_after >= 0.0 && c.stale_after <= kMaxStaleAfter)) {
+    throw std::invalid_argument("--stale-after must be in [0, " + std::to_string(kMaxStaleAfter) + "] s");
   }
+  if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) throw std::invalid_argument("--status-rate must be in (0, --rate]");
+  if (find_law<6>(c.law) == nullptr) throw std::invalid_argument("unknown --law '" + c.law + "'; one of: " + law_names());
+  if (c.realtime && !(c.priority >= 1 && c.priority <= 99)) throw std::invalid_argument("--priority must be in 1..99");
+  if (!(c.duration >= 0.0)) throw std::invalid_argument("--duration must be non-negative");
   return std::nullopt;
 }
 
@@ -163,22 +161,10 @@ void go_realtime(int priority) {
 }
 
 int run(const ProcessConfig& pc) {
-  ControllerConfig config;
-  try {
-    config = controller_config(pc);
-  } catch (const std::exception& e) {
-    std::cerr << "esm-controller: " << e.what() << "\n";
-    return 1;
-  }
-  if (auto problem = validate(config)) {
-    std::cerr << "esm-controller: " << *problem << "\n";
-    return 2;
-  }
+  const ControllerConfig config = controller_config(pc);
+  validate(config);
   lcm::LCM lcm(pc.lcm_url);
-  if (!lcm.good()) {
-    std::cerr << "esm-controller: cannot open LCM at '" << pc.lcm_url << "'\n";
-    return 1;
-  }
+  require_good(lcm, pc.lcm_url);
   const std::int64_t controller_id = realtime_us();
   const controller_config_t config_msg = config_message(config, controller_id, controller_id);
   ControllerCore core(config);
@@ -267,7 +253,9 @@ int run(const ProcessConfig& pc) {
 }  // namespace esm
 
 int main(int argc, char** argv) {
-  esm::ProcessConfig config;
-  if (auto code = esm::parse(argc, argv, config)) return *code;
-  return esm::run(config);
+  return esm::run_main("esm-controller", [&] {
+    esm::ProcessConfig config;
+    if (auto code = esm::parse(argc, argv, config)) return *code;
+    return esm::run(config);
+  });
 }

@@ -1,5 +1,6 @@
 #include "esm/visual_servo.hpp"
 
+#include <stdexcept>
 #include <cmath>
 
 namespace esm {
@@ -33,22 +34,21 @@ ServoStatus from_law(LawStatus status) {
 
 }  // namespace
 
-std::optional<std::string> validate(const ServoConfig& config) {
-  if (config.law == nullptr) return "no control law selected";
-  if (!(config.period > 0.0) || !std::isfinite(config.period)) return "the period must be positive";
+void validate(const ServoConfig& config) {
+  if (config.law == nullptr) throw std::invalid_argument("no control law selected");
+  if (!(config.period > 0.0) || !std::isfinite(config.period)) throw std::invalid_argument("the period must be positive");
   const Gain& g = config.gain;
-  if (!g.adaptive && !(g.constant > 0.0 && std::isfinite(g.constant))) return "the gain must be positive";
+  if (!g.adaptive && !(g.constant > 0.0 && std::isfinite(g.constant))) throw std::invalid_argument("the gain must be positive");
   if (g.adaptive && !(g.at_zero > 0.0 && g.at_infinity > 0.0 && g.slope_at_zero >= 0.0 &&
                       std::isfinite(g.at_zero + g.at_infinity + g.slope_at_zero))) {
-    return "the adaptive gain needs positive l0 and linf and a non-negative slope";
+    throw std::invalid_argument("the adaptive gain needs positive l0 and linf and a non-negative slope");
   }
   if (config.saturation && !(config.saturation->max_linear > 0.0 && config.saturation->max_angular > 0.0)) {
-    return "velocity limits must be positive";
+    throw std::invalid_argument("velocity limits must be positive");
   }
   const LawOptions& o = config.options;
-  if (!(o.pinv_threshold > 0.0 && o.pinv_threshold < 1.0)) return "the pseudo-inverse threshold must be in (0, 1)";
-  if (!(o.damping >= 0.0 && std::isfinite(o.damping))) return "the damping must be non-negative";
-  return std::nullopt;
+  if (!(o.pinv_threshold > 0.0 && o.pinv_threshold < 1.0)) throw std::invalid_argument("the pseudo-inverse threshold must be in (0, 1)");
+  if (!(o.damping >= 0.0 && std::isfinite(o.damping))) throw std::invalid_argument("the damping must be non-negative");
 }
 
 bool commands_motion(ServoStatus status) {

@@ -128,7 +128,11 @@ ControllerConfig config_from_message(const controller_config_t& m) {
     throw std::invalid_argument("controller_config_t: n disagrees with the desired points sent");
   }
   for (const feature_point_t& p : m.desired) c.desired.push_back(point_from_message(p));
-  if (auto problem = validate(c)) throw std::invalid_argument("controller_config_t: " + *problem);
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("controller_config_t: ") + e.what());
+  }
   return c;
 }
 

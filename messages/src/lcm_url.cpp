@@ -1,6 +1,7 @@
 #include "esm/lcm_url.hpp"
 
 #include <cstdlib>
+#include <stdexcept>
 
 namespace esm {
 
@@ -15,6 +16,13 @@ std::string with_receive_buffer(std::string_view url, long bytes) {
   out += out.find('?') == std::string::npos ? '?' : '&';
   out += "recv_buf_size=" + std::to_string(bytes);
   return out;
+}
+
+void require_good(const lcm::LCM& lcm, std::string_view url) {
+  if (!lcm.good()) {
+    throw std::runtime_error("cannot open LCM at '" + std::string(url) +
+                             "' (on a host with only a loopback interface: ip route add 224.0.0.0/4 dev lo)");
+  }
 }
 
 }  // namespace esm

@@ -1,6 +1,7 @@
 // esm-sim: a simulated eye-in-hand camera. It integrates T_world_camera <- T * exp(xi dt) at a fixed
 // rate from the latest twist on TWIST, publishes the pose on CAMERA_POSE, stops the camera when twists
 // stop arriving (watchdog), and reports on stderr when a target corner leaves the view.
+#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/process_main.hpp"
 #include "esm/receiver.hpp"
 #include "esm/scene.hpp"
 #include "esm/stop_signal.hpp"
@@ -38,14 +40,13 @@ struct SimConfig {
   std::string pose_channel{channel::kCameraPose};
 };
 
-std::optional<std::string> validate(const SimConfig& c) {
-  if (!(c.rate > 0.0 && c.rate <= 10000.0)) return "--rate must be in (0, 10000] Hz";
-  if (!(c.publish_rate > 0.0 && c.publish_rate <= c.rate)) return "--publish-rate must be in (0, --rate]";
-  if (!(c.watchdog > 0.0)) return "--watchdog must be positive";
-  if (!(c.margin_px >= 0.0)) return "--margin-px must be non-negative";
-  if (!(c.duration >= 0.0)) return "--duration must be non-negative";
-  if (c.twist_channel.empty() || c.pose_channel.empty()) return "channel names must not be empty";
-  return std::nullopt;
+void validate(const SimConfig& c) {
+  if (!(c.rate > 0.0 && c.rate <= 10000.0)) throw std::invalid_argument("--rate must be in (0, 10000] Hz");
+  if (!(c.publish_rate > 0.0 && c.publish_rate <= c.rate)) throw std::invalid_argument("--publish-rate must be in (0, --rate]");
+  if (!(c.watchdog > 0.0 && c.watchdog <= 1.0)) throw std::invalid_argument("--watchdog must be in (0, 1] s");
+  if (!(c.margin_px >= 0.0)) throw std::invalid_argument("--margin-px must be non-negative");
+  if (!(c.duration >= 0.0)) throw std::invalid_argument("--duration must be non-negative");
+  if (c.twist_channel.empty() || c.pose_channel.empty()) throw std::invalid_argument("channel names must not be empty");
 }
 
 std::optional<int> parse(int argc, char** argv, SimConfig& c) {
@@ -64,26 +65,14 @@ std::optional<int> parse(int argc, char** argv, SimConfig& c) {
   flags.add("twist-channel", "channel of the commands", c.twist_channel);
   flags.add("pose-channel", "channel of the pose", c.pose_channel);
   if (auto code = flags.parse(argc, argv)) return code;
-  if (auto problem = validate(c)) {
-    std::cerr << "esm-sim: " << *problem << "\n";
-    return 2;
-  }
+  validate(c);
   return std::nullopt;
 }
 
 int run(const SimConfig& c) {
-  Scene scene;
-  try {
-    scene = load_scene(c.scene);
-  } catch (const std::exception& e) {
-    std::cerr << "esm-sim: " << e.what() << "\n";
-    return 1;
-  }
+  const Scene scene = load_scene(c.scene);
   lcm::LCM lcm(c.lcm_url);
-  if (!lcm.good()) {
-    std::cerr << "esm-sim: cannot open LCM at '" << c.lcm_url << "'\n";
-    return 1;
-  }
+  require_good(lcm, c.lcm_url);
   CameraKinematics kinematics(pose_from_vector(c.start), static_cast<std::int64_t>(std::llround(c.watchdog * 1e6)));
   VisibilityMonitor monitor(scene, c.margin_px);
   Receiver<twist_t> twists(lcm, c.twist_channel, "esm-sim", [&kinematics](const twist_t& m) {
@@ -137,7 +126,9 @@ int run(const SimConfig& c) {
 }  // namespace esm
 
 int main(int argc, char** argv) {
-  esm::SimConfig config;
-  if (auto code = esm::parse(argc, argv, config)) return *code;
-  return esm::run(config);
+  return esm::run_main("esm-sim", [&] {
+    esm::SimConfig config;
+    if (auto code = esm::parse(argc, argv, config)) return *code;
+    return esm::run(config);
+  });
 }

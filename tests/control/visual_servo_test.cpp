@@ -1,6 +1,9 @@
 // The control step's contract: its conventions, its safety on bad input, and the conundrum.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
 #include <cmath>
 #include <limits>
 
@@ -177,20 +180,30 @@ TEST(VisualServo, SaturationKeepsTheDirectionOfTheTwist) {
   EXPECT_LT((saturated.twist.normalized() - unlimited.twist.normalized()).norm(), 1e-12);
 }
 
+// The words validate() throws, or "" when the configuration is accepted.
+std::string refusal(const ServoConfig& config) {
+  try {
+    validate(config);
+    return "";
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+}
+
 TEST(VisualServo, ValidationNamesWhatIsWrong) {
   ServoConfig config;
-  EXPECT_FALSE(validate(config));
+  EXPECT_EQ(refusal(config), "");
   config.law = nullptr;
-  EXPECT_TRUE(validate(config));
+  EXPECT_NE(refusal(config).find("law"), std::string::npos);
   config = ServoConfig{};
   config.gain.constant = -1.0;
-  EXPECT_NE(validate(config)->find("gain"), std::string::npos);
+  EXPECT_NE(refusal(config).find("gain"), std::string::npos);
   config = ServoConfig{};
   config.period = 0.0;
-  EXPECT_NE(validate(config)->find("period"), std::string::npos);
+  EXPECT_NE(refusal(config).find("period"), std::string::npos);
   config = ServoConfig{};
   config.saturation = Saturation{0.0, 1.0};
-  EXPECT_NE(validate(config)->find("limits"), std::string::npos);
+  EXPECT_NE(refusal(config).find("limits"), std::string::npos);
 }
 
 }  // namespace

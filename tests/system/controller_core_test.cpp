@@ -232,16 +232,18 @@ TEST_F(Controller, ReportsThePixelErrorOfTheWorstPoint) {
 TEST(ControllerConfigTest, RefusesAConfigurationItCannotServoWith) {
   const Scene scene = testing::two_tag_scene();
   ControllerConfig c = testing::config_for(scene);
-  EXPECT_FALSE(validate(c).has_value());
+  EXPECT_NO_THROW(validate(c));
   c.min_points = 3;
-  EXPECT_TRUE(validate(c).has_value());
+  EXPECT_THROW(validate(c), std::invalid_argument);
   c = testing::config_for(scene);
   c.desired.resize(3);
-  EXPECT_TRUE(validate(c).has_value());
+  EXPECT_THROW(validate(c), std::invalid_argument);
   c = testing::config_for(scene);
   c.stale_after = 0.0;
-  EXPECT_TRUE(validate(c).has_value());
+  EXPECT_THROW(validate(c), std::invalid_argument);
   EXPECT_THROW(ControllerCore{c}, std::invalid_argument);
+  c.stale_after = 3600.0;  // a safety timeout is bounded
+  EXPECT_THROW(validate(c), std::invalid_argument);
 }
 
 }  // namespace

@@ -28,8 +28,8 @@ struct ServoConfig {
   double period = 0.01;  // s between steps: the step applied is twist * period (quasi-Newton's secant)
 };
 
-// nullopt when the configuration is usable, otherwise what is wrong with it.
-std::optional<std::string> validate(const ServoConfig& config);
+// Throws std::invalid_argument naming what is wrong when the configuration is not usable.
+void validate(const ServoConfig& config);
 
 enum class ServoStatus {
   ok,

@@ -31,7 +31,7 @@ TwistStatus from_problem(FrameProblem p) {
 }
 
 const ControllerConfig& checked(const ControllerConfig& config) {
-  if (auto problem = validate(config)) throw std::invalid_argument(*problem);
+  validate(config);
   return config;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include <lcm/lcm-cpp.hpp>
+
 namespace esm {
 
 inline constexpr std::string_view kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
@@ -17,5 +19,8 @@ std::string default_lcm_url();
 std::string with_receive_buffer(std::string_view url, long bytes);
 
 inline constexpr long kImageReceiveBuffer = 4 * 1024 * 1024;
+
+// Throws std::runtime_error naming the URL when LCM could not open it (no multicast route, say).
+void require_good(const lcm::LCM& lcm, std::string_view url);
 
 }  // namespace esm

@@ -89,7 +89,7 @@ int run_domain_command(int argc, const char* const* argv) {
     if (seed < 0) throw std::invalid_argument("--seed must be non-negative");
     options.seed = static_cast<std::uint64_t>(seed);
     options.samples = samples;
-    if (const auto problem = validate(options)) throw std::invalid_argument(*problem);
+    validate(options);
   } catch (const std::invalid_argument& e) {
     std::cerr << "esm-experiment domain: " << e.what() << "\n";
     return 2;

@@ -1,5 +1,6 @@
 #include "esm/domain_study.hpp"
 
+#include <stdexcept>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -202,21 +203,21 @@ std::string describe(const Perturbation& p) {
 
 PinholeCamera domain_camera() { return PinholeCamera{600.0, 600.0, 319.5, 239.5, 640, 480}; }
 
-std::optional<std::string> validate(const DomainOptions& options) {
-  if (options.samples <= 0) return "--samples must be positive";
-  if (!(options.max_angle >= 0.0 && options.max_angle <= std::numbers::pi)) return "--max-angle must be in [0, pi]";
-  if (!(options.max_offset_ratio >= 0.0 && options.max_offset_ratio < 1.0)) return "--max-offset must be in [0, 1)";
-  if (!(options.tolerance_px > 0.0)) return "--tol-px must be positive";
-  if (options.max_iterations <= 0) return "--max-iter must be positive";
+void validate(const DomainOptions& options) {
+  if (options.samples <= 0) throw std::invalid_argument("--samples must be positive");
+  if (!(options.max_angle >= 0.0 && options.max_angle <= std::numbers::pi)) throw std::invalid_argument("--max-angle must be in [0, pi]");
+  if (!(options.max_offset_ratio >= 0.0 && options.max_offset_ratio < 1.0)) throw std::invalid_argument("--max-offset must be in [0, 1)");
+  if (!(options.tolerance_px > 0.0)) throw std::invalid_argument("--tol-px must be positive");
+  if (options.max_iterations <= 0) throw std::invalid_argument("--max-iter must be positive");
   const Perturbation& p = options.perturbation;
-  if (!(p.noise_px >= 0.0 && std::isfinite(p.noise_px))) return "--noise-px must be a non-negative number";
-  if (!(p.depth_scale > 0.0 && std::isfinite(p.depth_scale))) return "--depth-scale must be positive";
-  if (!(p.focal_error > -0.5 && p.focal_error < 0.5)) return "--focal-error must be within +-50 %";
-  if (!std::isfinite(p.principal_error_px)) return "--principal-error must be a number";
+  if (!(p.noise_px >= 0.0 && std::isfinite(p.noise_px))) throw std::invalid_argument("--noise-px must be a non-negative number");
+  if (!(p.depth_scale > 0.0 && std::isfinite(p.depth_scale))) throw std::invalid_argument("--depth-scale must be positive");
+  if (!(p.focal_error > -0.5 && p.focal_error < 0.5)) throw std::invalid_argument("--focal-error must be within +-50 %");
+  if (!std::isfinite(p.principal_error_px)) throw std::invalid_argument("--principal-error must be a number");
   for (const Law<6>* law : options.laws) {
-    if (law == nullptr) return "unknown law";
+    if (law == nullptr) throw std::invalid_argument("unknown law");
   }
-  return validate(options.servo);
+  validate(options.servo);
 }
 
 DomainStart draw_start(const DomainOptions& options, long index) {

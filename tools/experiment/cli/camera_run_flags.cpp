@@ -38,9 +38,13 @@ void add_camera_run_flags(FlagParser& flags, CameraRunFlags& run) {
 IbvsRunOptions camera_run_options(const CameraRunFlags& run) {
   IbvsRunOptions options = run.options;
   if (run.no_saturation) options.servo.saturation.reset();
-  if (const auto problem = validate(options.servo)) throw UsageError(*problem);
-  if (options.max_iterations < 0) throw UsageError("--max-iter must be non-negative");
-  if (!(options.tolerance > 0.0)) throw UsageError("--tol must be positive");
+  try {
+    validate(options.servo);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(e.what());
+  }
+  if (options.max_iterations < 0) throw std::invalid_argument("--max-iter must be non-negative");
+  if (!(options.tolerance > 0.0)) throw std::invalid_argument("--tol must be positive");
   return options;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The subcommands of esm-experiment. Each parses its flags with esm::FlagParser (0 after --help, 2
-// after a bad flag), runs, and returns the exit code; a bad combination of flags throws UsageError
-// (exit 2), an unusable file std::runtime_error (exit 1).
+// after a bad flag), runs, and returns the exit code; a bad combination of flags throws
+// std::invalid_argument (exit 2), an unusable file std::runtime_error (exit 1): process_main.hpp.
 
 #include <stdexcept>
 #include <string>
@@ -10,10 +10,6 @@
 #include "esm/ibvs_simulation.hpp"
 
 namespace esm::cli {
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // argv[0] is the subcommand's name, as FlagParser::parse expects.
 int toy_command(int argc, const char* const* argv);
@@ -39,7 +35,7 @@ struct CameraRunFlags {
 
 // --points, --gain, --dt, --max-iter, --tol, --no-saturation, --camera.
 void add_camera_run_flags(FlagParser& flags, CameraRunFlags& run);
-// The options those flags set, validated (UsageError otherwise).
+// The options those flags set, validated (std::invalid_argument otherwise).
 IbvsRunOptions camera_run_options(const CameraRunFlags& run);
 // The target and the image they set; the caller sets the start.
 IbvsScenario camera_scenario(const CameraRunFlags& run);

@@ -47,7 +47,7 @@ int convergence_command(int argc, const char* const* argv) {
   add_points_flag(flags, points);
   flags.add("csv", "the error sequences: law,iter,error_norm", csv_path, "FILE");
   if (const auto exit = flags.parse(argc, argv)) return *exit;
-  if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw UsageError("--max-iter and --tol must be positive");
+  if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw std::invalid_argument("--max-iter and --tol must be positive");
   scenario.target = target_from(points);
 
   std::optional<CsvWriter> csv;
@@ -59,7 +59,7 @@ int convergence_command(int argc, const char* const* argv) {
   for (const Law<6>* law : chosen) {
     options.servo.law = law;
     const IbvsResult result = run_ibvs(scenario, options, &trajectory);
-    if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
+    if (result.failure == RunFailure::invalid_input) throw std::invalid_argument(result.message);
     errors.clear();
     for (const IbvsSample& s : trajectory) {
       errors.push_back(s.error_norm);

@@ -32,7 +32,7 @@ int ibvs_command(int argc, const char* const* argv) {
 
   std::vector<IbvsSample> trajectory;
   const IbvsResult result = run_ibvs(scenario, options, &trajectory);
-  if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
+  if (result.failure == RunFailure::invalid_input) throw std::invalid_argument(result.message);
   if (!csv_path.empty()) write_trajectory_csv(csv_path, trajectory);
   if (!json_path.empty()) write_summary_json(json_path, law.info.name, result);
   std::cout << law.info.name << ": " << (result.converged ? "converged" : "did not converge") << " after "

@@ -1,9 +1,11 @@
 // esm-experiment: the paper's experiments, headless and deterministic.
 #include <iomanip>
 #include <iostream>
+#include <string>
 #include <string_view>
 
 #include "commands.hpp"
+#include "esm/process_main.hpp"
 #include "esm/domain_command.hpp"
 
 namespace {
@@ -35,7 +37,8 @@ int main(int argc, char** argv) {
   }
   const std::string_view command = argv[1];
   // Each subcommand sees its own name as argv[0], as FlagParser::parse expects.
-  try {
+  const std::string program = "esm-experiment " + std::string(command);
+  return esm::run_main(program, [&]() -> int {
     if (command == "-h" || command == "--help" || command == "help") {
       usage(std::cout);
       return 0;
@@ -48,14 +51,6 @@ int main(int argc, char** argv) {
     if (command == "domain") return esm::run_domain_command(argc - 1, argv + 1);
     std::cerr << "esm-experiment: error: unknown command '" << command << "'\n";
     usage(std::cerr);
-    return 2;
-  } catch (const esm::cli::UsageError& e) {
-    // As FlagParser reports a bad flag.
-    std::cerr << "esm-experiment " << command << ": " << e.what() << "\n(see esm-experiment " << command
-              << " --help)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "esm-experiment " << command << ": error: " << e.what() << "\n";
-    return 1;
-  }
+      return 2;
+  });
 }

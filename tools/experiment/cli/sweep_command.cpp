@@ -48,7 +48,7 @@ int sweep_command(int argc, const char* const* argv) {
                    [&chosen](std::string_view list) { chosen = laws_named(list); });
   add_camera_run_flags(flags, run);
   if (const auto exit = flags.parse(argc, argv)) return *exit;
-  if (out_dir.empty()) throw UsageError("--out DIR is required");
+  if (out_dir.empty()) throw std::invalid_argument("--out DIR is required");
   IbvsRunOptions options = camera_run_options(run);
   IbvsScenario scenario = camera_scenario(run);
   const std::filesystem::path dir(out_dir);
@@ -68,7 +68,7 @@ int sweep_command(int argc, const char* const* argv) {
     for (const double rz : rotations) {
       scenario.start = tz_rz_pose(0.0, rz);
       const IbvsResult result = run_ibvs(scenario, options, &trajectory);
-      if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
+      if (result.failure == RunFailure::invalid_input) throw std::invalid_argument(result.message);
       write_trajectory_csv(dir / "runs" / run_name(law->info.name, rz), trajectory);
       summary.row(law->info.name, rz, result.converged, result.iterations, result.final_error, result.max_abs_tz,
                   result.path_length, result.rotation_path, failure_name(result.failure));

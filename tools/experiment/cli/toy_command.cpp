@@ -42,10 +42,10 @@ int toy_command(int argc, const char* const* argv) {
             csv_path, "FILE");
   flags.add("grid", "the cost over [-2, 2]^2 for the isolines: x,y,cost", grid_path, "FILE");
   if (const auto exit = flags.parse(argc, argv)) return *exit;
-  if (all && given != nullptr) throw UsageError("give --law or --all, not both");
-  if (!(options.gain > 0.0)) throw UsageError("--gain must be positive");
-  if (options.max_iterations < 0) throw UsageError("--max-iter must be non-negative");
-  if (!(options.tolerance > 0.0)) throw UsageError("--tol must be positive");
+  if (all && given != nullptr) throw std::invalid_argument("give --law or --all, not both");
+  if (!(options.gain > 0.0)) throw std::invalid_argument("--gain must be positive");
+  if (options.max_iterations < 0) throw std::invalid_argument("--max-iter must be non-negative");
+  if (!(options.tolerance > 0.0)) throw std::invalid_argument("--tol must be positive");
 
   std::vector<const Law<2>*> chosen;
   if (all) {

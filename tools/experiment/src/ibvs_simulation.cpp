@@ -1,5 +1,6 @@
 #include "esm/ibvs_simulation.hpp"
 
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 
@@ -67,30 +68,31 @@ Vector6d pose_vector(const Eigen::Isometry3d& T) {
   return out;
 }
 
-std::optional<std::string> validate(const IbvsScenario& scenario, const IbvsRunOptions& options) {
-  if (auto servo = validate(options.servo)) return servo;
-  if (scenario.target.cols() < kMinimumPoints) return "the target needs at least 3 points";
-  if (!scenario.target.allFinite()) return "a target point is not finite";
-  if (!(scenario.target.row(2).minCoeff() > 0.0)) return "every target point needs Z > 0 in the desired frame";
-  if (!scenario.start.allFinite()) return "the start pose is not finite";
+void validate(const IbvsScenario& scenario, const IbvsRunOptions& options) {
+  validate(options.servo);
+  if (scenario.target.cols() < kMinimumPoints) throw std::invalid_argument("the target needs at least 3 points");
+  if (!scenario.target.allFinite()) throw std::invalid_argument("a target point is not finite");
+  if (!(scenario.target.row(2).minCoeff() > 0.0)) throw std::invalid_argument("every target point needs Z > 0 in the desired frame");
+  if (!scenario.start.allFinite()) throw std::invalid_argument("the start pose is not finite");
   if (scenario.camera && !(scenario.camera->fx > 0.0 && scenario.camera->fy > 0.0 && scenario.camera->width > 0 &&
                            scenario.camera->height > 0)) {
-    return "the camera needs positive focal lengths and image size";
+    throw std::invalid_argument("the camera needs positive focal lengths and image size");
   }
-  if (options.max_iterations < 0) return "max-iterations must be non-negative";
-  if (!(options.tolerance > 0.0)) return "the tolerance must be positive";
-  if (!(options.min_depth > 0.0)) return "the minimum depth must be positive";
-  if (!(options.max_distance > 0.0) || !(options.max_error > 0.0)) return "the divergence limits must be positive";
-  return std::nullopt;
+  if (options.max_iterations < 0) throw std::invalid_argument("max-iterations must be non-negative");
+  if (!(options.tolerance > 0.0)) throw std::invalid_argument("the tolerance must be positive");
+  if (!(options.min_depth > 0.0)) throw std::invalid_argument("the minimum depth must be positive");
+  if (!(options.max_distance > 0.0) || !(options.max_error > 0.0)) throw std::invalid_argument("the divergence limits must be positive");
 }
 
 IbvsResult run_ibvs(const IbvsScenario& scenario, const IbvsRunOptions& options, std::vector<IbvsSample>* trajectory) {
   IbvsResult result;
   if (trajectory) trajectory->clear();
-  if (auto problem = validate(scenario, options)) {
+  try {
+    validate(scenario, options);
+  } catch (const std::invalid_argument& e) {
     result.failure = RunFailure::invalid_input;
     result.final_error = std::numeric_limits<double>::quiet_NaN();
-    result.message = *problem;
+    result.message = e.what();
     return result;
   }
 

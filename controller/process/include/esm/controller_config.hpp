@@ -11,6 +11,10 @@
 
 namespace esm {
 
+// s: the longest a controller may keep commanding from the same features. A camera slower than 3 Hz
+// cannot servo an arm safely; a larger value is a typo, not a choice.
+inline constexpr double kMaxStaleAfter = 1.0;
+
 struct ControllerConfig {
   ServoConfig servo;             // law, gain, saturation; servo.period is the time a twist is held (s)
   DesiredFeatures desired;
@@ -22,7 +26,7 @@ struct ControllerConfig {
   double fx = 600.0, fy = 600.0; // px, the camera's focal lengths, for errors in pixels
 };
 
-// nullopt when usable, otherwise the first problem in words.
-std::optional<std::string> validate(const ControllerConfig& config);
+// Throws std::invalid_argument naming the first problem when the configuration is not usable.
+void validate(const ControllerConfig& config);
 
 }  // namespace esm

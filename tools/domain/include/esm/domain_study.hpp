@@ -76,8 +76,8 @@ struct DomainOptions {
   int threads = 0;                  // 0 means one per core
 };
 
-// nullopt when usable, otherwise what is wrong.
-std::optional<std::string> validate(const DomainOptions& options);
+// Throws std::invalid_argument naming what is wrong when the options are not usable.
+void validate(const DomainOptions& options);
 
 struct DomainStart {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // camera in the desired frame

@@ -62,8 +62,8 @@ struct IbvsRunOptions {
   FeatureMeasurement measurement;
 };
 
-// nullopt when the scenario and the options are usable, otherwise what is wrong.
-std::optional<std::string> validate(const IbvsScenario& scenario, const IbvsRunOptions& options);
+// Throws std::invalid_argument naming what is wrong when the scenario or the options are not usable.
+void validate(const IbvsScenario& scenario, const IbvsRunOptions& options);
 
 // One row per iteration: the pose T_k, its error and the twist applied from it (zero on the last row).
 struct IbvsSample {
