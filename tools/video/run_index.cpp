@@ -2,27 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "esm/camera_pose_t.hpp"
 #include "esm/controller_config_t.hpp"
 #include "esm/controller_status_t.hpp"
 #include "esm/features_t.hpp"
 #include "esm/image_t.hpp"
-#include "log_reader.hpp"
+#include "esm/log_reader.hpp"
 
 namespace esm::video {
 namespace {
 
 bool finite(double x) { return std::isfinite(x); }
 
-// The image header alone: the pixels are read in the second pass, one image at a time.
-bool image_header(const lcm::LogEvent& e, std::int64_t& seq, std::int64_t& utime) {
-  if (e.datalen < 8 + 16) return false;
-  std::int64_t hash = 0;
-  __int64_t_decode_array(e.data, 0, 8, &hash, 1);
-  if (hash != image_t::getHash()) return false;
-  __int64_t_decode_array(e.data, 8, 8, &utime, 1);
-  __int64_t_decode_array(e.data, 16, 8, &seq, 1);
+// The image header alone, once the whole packet has passed safe_decode's checks: the pixels are
+// read in the second pass, one image at a time.
+bool image_header(const LogEvent& e, std::int64_t& seq, std::int64_t& utime) {
+  const std::span<const std::uint8_t> bytes(e.data);
+  if (check_wire(bytes, image_t::getHash(), wire::layout<image_t>()) != DecodeStatus::ok) return false;
+  __int64_t_decode_array(bytes.data(), 8, 8, &utime, 1);
+  __int64_t_decode_array(bytes.data(), 16, 8, &seq, 1);
   return true;
 }
 
@@ -30,7 +30,7 @@ bool image_header(const lcm::LogEvent& e, std::int64_t& seq, std::int64_t& utime
 
 RunIndex index_log(const std::string& path) {
   RunIndex run;
-  for_each_event(path, [&](const lcm::LogEvent& e) {
+  run.read = for_each_event(path, [&](const LogEvent& e) {
     std::int64_t seq = 0, utime = 0;
     if (image_header(e, seq, utime)) {
       run.images.push_back({e.timestamp, utime, seq, std::nullopt});

@@ -14,6 +14,8 @@
 
 #include <Eigen/Geometry>
 
+#include "esm/log_reader.hpp"
+
 namespace esm::video {
 
 struct Corner {
@@ -59,9 +61,11 @@ struct RunIndex {
   std::string law;
   std::vector<FrameSource> images;         // each IMAGE's seq and times, in log order
   std::map<std::string, long> skipped;     // reason -> count: messages that could not be used
+  LogSummary read;                         // how the log ended: complete, cut short or damaged
 };
 
-// Reads the log once. Throws std::runtime_error if it cannot be read.
+// Reads the log once, up to its first damage (run.read says where). Throws std::runtime_error if it
+// cannot be opened.
 RunIndex index_log(const std::string& path);
 
 // One frame per logged image; with none, one per FEATURES rendered at the pose it was taken from

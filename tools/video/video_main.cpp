@@ -19,7 +19,8 @@
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
 #include "frame_painter.hpp"
-#include "log_reader.hpp"
+#include "esm/log_reader.hpp"
+#include "esm/process_main.hpp"
 #include "run_index.hpp"
 
 namespace {
@@ -92,6 +93,10 @@ int run(const Config& c) {
   const std::string& out = c.positional[1];
   const esm::video::RunIndex index = esm::video::index_log(log);
   const std::vector<esm::video::FrameSource> frames = esm::video::frame_sources(index, c.max_fps);
+  if (index.read.end != esm::LogEnd::complete)
+    std::fprintf(stderr, "esm-video: the log is %s at byte %lld (%s); the video holds the events before it\n",
+                 std::string(esm::describe(index.read.end)).c_str(), static_cast<long long>(index.read.end_offset),
+                 index.read.problem.c_str());
   if (frames.empty()) throw std::runtime_error("'" + log + "' has no IMAGE, FEATURES or CAMERA_POSE to make frames of");
   const double fps = frames.size() > 1 ? esm::video::frame_rate(frames) : 1.0;
   if (fps <= 0) throw std::runtime_error("the frames' utimes do not increase: no frame rate");
@@ -134,7 +139,7 @@ int run(const Config& c) {
     }
   } else {
     long unreadable = 0;
-    esm::for_each_event(log, [&](const lcm::LogEvent& e) {
+    esm::for_each_event(log, [&](const esm::LogEvent& e) {
       esm::image_t m;
       if (!esm::decode_as(e, m)) return;
       const cv::Mat camera = image_of(m);
@@ -156,10 +161,5 @@ int run(const Config& c) {
 int main(int argc, char** argv) {
   Config config;
   if (const auto exit = parse(argc, argv, config)) return *exit;
-  try {
-    return run(config);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "esm-video: %s\n", e.what());
-    return 1;
-  }
+  return esm::run_main("esm-video", [&] { return run(config); });
 }

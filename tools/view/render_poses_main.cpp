@@ -8,7 +8,6 @@
 // A malformed pose line gets a message on stderr and an all-black frame, so the reader stays in step.
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -18,6 +17,7 @@
 
 #include "esm/data_files.hpp"
 #include "esm/flag_parser.hpp"
+#include "esm/process_main.hpp"
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
 
@@ -88,7 +88,7 @@ std::optional<Eigen::Isometry3d> parse_pose(const std::string& line) {
 int main(int argc, char** argv) {
   Config config;
   if (const auto exit = parse(argc, argv, config)) return *exit;
-  try {
+  return esm::run_main("esm-render-poses", [&] {
     const esm::Scene scene = esm::load_scene(config.scene);
     std::cout << scene_json(scene) << std::endl;
     if (config.describe_only) return 0;
@@ -104,9 +104,6 @@ int main(int argc, char** argv) {
       std::cout.flush();
     }
     if (refused) std::fprintf(stderr, "esm-render-poses: %ld malformed pose lines got black frames\n", refused);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "esm-render-poses: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
