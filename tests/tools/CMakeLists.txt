@@ -12,6 +12,7 @@ set_tests_properties(viewer.venv PROPERTIES LABELS viewer FIXTURES_SETUP esm_ven
 # name, interpreter, script, LCM port (0: none), fixtures it needs (comma-separated), fixture it sets up (- none)
 set(viewer_tests
   py.lcm_types_decode_a_debian_lcm_logger_log venv py/lcm_types_test.py 7842 esm_venv -
+  view.arm_drawn_from_the_robot_files_dh_table venv view/arm_model_test.py 0 esm_venv -
   view.demo_log venv view/record_demo_log.py 7843 esm_venv esm_demo_log
   view.recording_holds_every_logged_message venv view/rrd_test.py 0 esm_venv,esm_demo_log -
   video.one_frame_per_image_with_the_logged_corners debian video/video_test.py 0 esm_venv,esm_demo_log -

@@ -2,14 +2,6 @@
 import numpy as np
 
 
-def rotation_from_quaternion(w, x, y, z):
-    """R for a unit quaternion (w, x, y, z)."""
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
 def quaternion_xyzw(R):
     """Rerun's (x, y, z, w) of a rotation matrix (Shepperd's method, the largest pivot)."""
     t = np.trace(R)

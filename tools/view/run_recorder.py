@@ -13,10 +13,11 @@ Entities (what the panels of view.py show):
   world/camera/image/error       arrows from each detected corner to its desired place
   world/camera_path              the camera's path so far (a line strip, at most 10 updates a second)
   world/desired_camera           the desired camera pose, fitted to the desired features' 3-D points
-  world/arm                      the flange path from JOINT_STATE, when a log has it
+  world/arm/{links,joints,flange,flange_path}   the arm of JOINT_STATE, with a robot file (arm_model.py)
   plots/error_px/{max,rms}       CONTROLLER_STATUS pixel errors
   plots/twist/linear/{v_x,..}    TWIST, m/s, camera frame;  plots/twist/angular/{omega_x,..} rad/s
   plots/controller/{state,deadline_misses,points_used}, plots/latency/<field> (fields with 'latency')
+  plots/arm/joint_<i>            JOINT_STATE joint angles, rad
   controller/state               the state as a state timeline; log/controller its changes in words
 """
 from collections import OrderedDict
@@ -24,7 +25,7 @@ from collections import OrderedDict
 import numpy as np
 import rerun as rr
 
-from pose_math import fit_pose, quaternion_xyzw, rotation_from_quaternion
+from pose_math import fit_pose, quaternion_xyzw
 
 # The same colours as esm-video's tag_colour (tools/video/frame_painter.cpp), in RGB.
 TAG_COLOURS = [(255, 0, 0), (0, 200, 0), (0, 80, 255), (255, 200, 0), (255, 0, 255), (0, 255, 255)]
@@ -38,10 +39,12 @@ def tag_colour(tag_id):
 
 
 class RunRecorder:
-    def __init__(self, scene, renderer=None, jpeg_quality=85, render_only_without_images=False):
+    def __init__(self, scene, renderer=None, jpeg_quality=85, render_only_without_images=False, arm=None):
         """scene: esm-render-poses' description; renderer: a SceneClient to re-render the camera image
         for each FEATURES message, always, or (render_only_without_images, live) only while no IMAGE
-        has arrived for a second."""
+        has arrived for a second; arm: an ArmModel to draw JOINT_STATE's links in the world."""
+        self.arm = arm
+        self.flange_axes_logged = False
         self.scene = scene
         self.renderer = renderer
         self.render_only_without_images = render_only_without_images
@@ -185,26 +188,21 @@ class RunRecorder:
             rr.log(f"plots/twist/angular/{name}", rr.Scalars(value))
 
     def _joint_state_t(self, log_us, m):
-        """The arm (another helper's message): joint positions as plots, the flange as a path and a
-        frame, whichever of these fields the message has; anything else is skipped."""
-        positions = getattr(m, "position", None)
-        if positions is not None:
-            for i, q in enumerate(positions):
-                rr.log(f"plots/arm/joint_{i}", rr.Scalars(q))
-        flange = flange_pose(m)
-        if flange is not None:
-            p, R = flange
-            rr.log("world/arm/flange", rr.Transform3D(translation=p, quaternion=quaternion_xyzw(R)))
-            rr.log("world/arm/flange/axes", rr.TransformAxes3D(0.1), static=True)
-            self.flange_path.append(p)
-            rr.log("world/arm/flange_path", rr.LineStrips3D([self.flange_path], colors=[(160, 160, 160)]))
-
-
-def flange_pose(m):
-    """(position, R) of the flange from a joint state's flange_position and flange_orientation (w, x, y, z),
-    or None when the message has no such fields or they are not finite."""
-    p, q = getattr(m, "flange_position", None), getattr(m, "flange_orientation", None)
-    if p is None or q is None or not (np.isfinite(p).all() and np.isfinite(q).all()) or np.linalg.norm(q) < 0.5:
-        return None
-    q = np.asarray(q, float) / np.linalg.norm(q)
-    return np.asarray(p, float), rotation_from_quaternion(*q)
+        """The arm: joint angles as plots; with a robot file, its links and flange in the world."""
+        positions = [q for q in m.position if np.isfinite(q)]
+        for i, q in enumerate(positions):
+            rr.log(f"plots/arm/joint_{i}", rr.Scalars(q))
+        chain = self.arm.joint_origins(m.position) if self.arm else None
+        if chain is None:
+            return
+        origins, T_world_flange = chain
+        rr.log("world/arm/links", rr.LineStrips3D([origins], colors=[(90, 90, 90)], radii=[0.012]))
+        rr.log("world/arm/joints", rr.Points3D(origins, colors=[(40, 40, 40)], radii=[0.02]))
+        rr.log("world/arm/flange", rr.Transform3D(translation=T_world_flange[:3, 3],
+                                                  quaternion=quaternion_xyzw(T_world_flange[:3, :3])))
+        if not self.flange_axes_logged:
+            rr.log("world/arm/flange", rr.TransformAxes3D(0.08), static=True)
+            self.flange_axes_logged = True
+        self.flange_path.append(T_world_flange[:3, 3])
+        if len(self.flange_path) % 10 == 1:
+            rr.log("world/arm/flange_path", rr.LineStrips3D([self.flange_path], colors=[(160, 160, 160)], radii=[0.002]))

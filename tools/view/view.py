@@ -30,12 +30,15 @@ def parse_args(argv):
     p = argparse.ArgumentParser(prog="tools/esm view", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("log", nargs="?", help="an LCM log to replay, or an .rrd recording to open (else: join the running system)")
-    p.add_argument("--lcm-url", default=os.environ.get("LCM_DEFAULT_URL") or DEFAULT_URL)
+    p.add_argument("--lcm-url", default=os.environ.get("LCM_DEFAULT_URL") or DEFAULT_URL,
+                   help="live: the bus to join (default LCM_DEFAULT_URL, else %(default)s)")
     p.add_argument("--save", metavar="RRD", help="write the recording to this .rrd file")
     p.add_argument("--web", action="store_true", help="serve the web viewer on localhost and print its URL")
     p.add_argument("--web-port", type=int, default=9090, help="HTTP port of the web viewer (0: any free port)")
     p.add_argument("--grpc-port", type=int, default=9876, help="port of Rerun's gRPC server, the viewer's data")
     p.add_argument("--scene", help="scene file, for the tags and re-rendered images (default: the default scene)")
+    p.add_argument("--robot", help="robot file (sim/robots/*.yaml), to draw a JOINT_STATE's arm in the world "
+                                   "(default: the UR5e's, when the build has it)")
     p.add_argument("--images", choices=["auto", "logged", "render"], default="auto",
                    help="auto: the IMAGE messages when there are, else re-rendered from the poses")
     p.add_argument("--jpeg-quality", type=int, default=85, help="images stored as JPEG of this quality; 0: raw")
@@ -155,6 +158,15 @@ def open_recording(a):
     os.execv(str(rerun), [str(rerun), a.log])
 
 
+def arm_model(a):
+    """The robot to draw JOINT_STATE with: --robot, else the UR5e's file beside the binaries, if any."""
+    from arm_model import ArmModel
+    path = Path(a.robot) if a.robot else Path(a.build) / "share" / "esmservo" / "robots" / "ur5e.yaml"
+    if a.robot and not path.is_file():
+        sys.exit(f"view: no robot file '{a.robot}'")
+    return ArmModel(path) if path.is_file() else None
+
+
 def main(argv):
     a = parse_args(argv)
     rerun_env.apply(a.build)  # before Rerun is imported: analytics off (esmpy/rerun_env.py)
@@ -173,7 +185,7 @@ def main(argv):
     scene = renderer.scene if renderer else describe(binary, a.scene)
     decoder = lcm_log.Decoder(build.lcm_types(a.build))
     web = open_sinks(rr, rrb, a)
-    recorder = RunRecorder(scene, renderer, a.jpeg_quality, render_only_without_images=live_auto)
+    recorder = RunRecorder(scene, renderer, a.jpeg_quality, render_only_without_images=live_auto, arm=arm_model(a))
     try:
         n = replay(a, recorder, decoder) if a.log else watch(a, recorder, decoder)
         counts = ", ".join(f"{c} {k}" for k, c in sorted(recorder.counts.items()))
