@@ -6,7 +6,7 @@ images gives one re-rendered image per FEATURES message."""
 import re
 import subprocess
 import sys
-from collections import Counter, defaultdict
+from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -70,7 +70,7 @@ def channel_counts(log):
     return counts
 
 
-def status_messages(a, log):
+def status_messages(log):
     from esmpy import lcm_log
     return [(t, m) for t, channel, m in lcm_log.read_log(log) if channel == "CONTROLLER_STATUS"]
 
@@ -114,7 +114,7 @@ def test(a):
     # On the log's own time: each error sample sits at its message's receive time in the log.
     code, verbose = rrd(a, "print", "-vvv", str(logged))
     samples = [r for r in table(verbose, "/plots/error_px/max") if "Scalars:scalars" in r]
-    statuses = status_messages(a, a.demo.log)
+    statuses = status_messages(a.demo.log)
     logged_us = sorted(microseconds(r["receive_time"]) for r in samples)
     check(logged_us == [t for t, _ in statuses],
           f"the {len(samples)} error samples are at their messages' receive times in the log, to the microsecond")
