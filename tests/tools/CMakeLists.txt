@@ -33,3 +33,5 @@ while(viewer_tests)
     set_tests_properties(viewer.${name} PROPERTIES FIXTURES_SETUP ${sets_up})
   endif()
 endwhile()
+# Headless Chromium renders the web viewer on the CPU (SwiftShader): about 50 s measured, more when loaded.
+set_tests_properties(viewer.view.web_viewer_draws_a_live_run_in_chromium PROPERTIES TIMEOUT 180)

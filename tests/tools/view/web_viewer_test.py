@@ -81,9 +81,10 @@ def test(a):
                 print(f"  screenshot at {time.monotonic() - started:.1f} s: {camera_grey(shots[-1])} grey px, "
                       f"{tag_red(shots[-1])} red px", flush=True)
                 return camera_grey(shots[-1]) > 10000 and tag_red(shots[-1]) > 50
-            check(wait_for(drawn, timeout=40, step=1.0),
+            # SwiftShader translates and compiles the viewer's shaders on the CPU: 35-48 s measured here.
+            check(wait_for(drawn, timeout=100, step=1.0),
                   f"the viewer draws the camera image ({camera_grey(shots[-1])} px of its grey) and tag 0's corners "
-                  f"({tag_red(shots[-1])} red px) within 40 s")
+                  f"({tag_red(shots[-1])} red px) within 100 s")
             print(f"drawn after {time.monotonic() - started:.1f} s ({len(shots)} screenshots)", flush=True)
             first = shots[-1]
             Image.fromarray(first.astype(np.uint8)).save(a.build / "tests" / "tools" / "web_viewer.png")
