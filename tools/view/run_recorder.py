@@ -16,7 +16,10 @@ Entities (what the panels of view.py show):
   world/arm/{links,joints,flange,flange_path}   the arm of JOINT_STATE, with a robot file (arm_model.py)
   plots/error_px/{max,rms}       CONTROLLER_STATUS pixel errors
   plots/twist/linear/{v_x,..}    TWIST, m/s, camera frame;  plots/twist/angular/{omega_x,..} rad/s
-  plots/controller/{state,deadline_misses,points_used}, plots/latency/<field> (fields with 'latency')
+  plots/controller/{state,deadline_misses,points_used}
+  plots/latency/image_to_twist_ms, split into image_to_features_ms and features_to_twist_ms (per image,
+                                 its first twist); plots/latency/<field> (CONTROLLER_STATUS fields with
+                                 'latency'); plots/latency/vision/<field> (a vision_status_t's numbers)
   plots/arm/joint_<i>            JOINT_STATE joint angles, rad
   controller/state               the state as a state timeline; log/controller its changes in words
 """
@@ -31,7 +34,29 @@ from pose_math import fit_pose, quaternion_xyzw
 TAG_COLOURS = [(255, 0, 0), (0, 200, 0), (0, 80, 255), (255, 200, 0), (255, 0, 255), (0, 255, 255)]
 STATES = ["waiting", "servoing", "converged", "stale", "fault"]
 PATH_UPDATE_US = 100_000
+PATH_STEP_M = 0.0005
+PATH_POINTS = 20000
+# twist_t statuses computed from an image's features (motion, or zero because of what they held):
+# the first such twist of each image ends its image -> twist latency (as tools/launch/timing_report.py).
+FROM_FEATURES = {0, 1, 2, 5, 6, 7, 8, 9, 10}
+RECENT = 1000
 IMAGE_TIMEOUT_US = 1_000_000
+
+
+def remember(recent, key, value):
+    """recent[key] = value, keeping the RECENT newest keys: bounded memory on an endless live run."""
+    recent[key] = value
+    while len(recent) > RECENT:
+        recent.popitem(last=False)
+
+
+def extend_path(path, point):
+    """Appends a point that moved at least PATH_STEP_M, keeping the newest PATH_POINTS: a path stays
+    drawable on an endless live run."""
+    if path and np.linalg.norm(np.subtract(point, path[-1])) < PATH_STEP_M:
+        return
+    path.append(tuple(point))
+    del path[:-PATH_POINTS]
 
 
 def tag_colour(tag_id):
@@ -52,6 +77,8 @@ class RunRecorder:
         self.jpeg_quality = jpeg_quality
         self.desired = {}            # (tag_id, corner) -> (u, v)
         self.poses = OrderedDict()   # utime -> (position, quaternion wxyz), recent ones, for re-rendering
+        self.features_logged = OrderedDict()  # (seq, utime) -> receive time, recent FEATURES
+        self.latency_done = OrderedDict()     # (seq, utime) of images whose first twist was seen
         self.path = []
         self.path_logged_us = None
         self.state = None
@@ -99,10 +126,8 @@ class RunRecorder:
             return
         q /= np.linalg.norm(q)
         rr.log("world/camera", rr.Transform3D(translation=m.position, quaternion=[q[1], q[2], q[3], q[0]]))
-        self.poses[m.utime] = (tuple(m.position), tuple(q))
-        while len(self.poses) > 1000:
-            self.poses.popitem(last=False)
-        self.path.append(m.position)
+        remember(self.poses, m.utime, (tuple(m.position), tuple(q)))
+        extend_path(self.path, m.position)
         if self.path_logged_us is None or log_us - self.path_logged_us >= PATH_UPDATE_US:
             rr.log("world/camera_path", rr.LineStrips3D([self.path], colors=[(250, 160, 0)], radii=[0.002]))
             self.path_logged_us = log_us
@@ -126,6 +151,7 @@ class RunRecorder:
         rr.log("world/camera/image", image.compress(self.jpeg_quality) if self.jpeg_quality else image)
 
     def _features_t(self, log_us, m):
+        remember(self.features_logged, (m.seq, m.utime), log_us)
         points = [p for p in m.points if np.isfinite(p.u) and np.isfinite(p.v)]
         uv = np.array([[p.u, p.v] for p in points]).reshape(-1, 2)
         colours = [tag_colour(p.tag_id) for p in points]
@@ -186,6 +212,24 @@ class RunRecorder:
             rr.log(f"plots/twist/linear/{name}", rr.Scalars(value))
         for name, value in zip(("omega_x", "omega_y", "omega_z"), m.omega):
             rr.log(f"plots/twist/angular/{name}", rr.Scalars(value))
+        key = (m.features_seq, m.features_utime)
+        if m.features_seq < 0 or m.status not in FROM_FEATURES or key in self.latency_done:
+            return
+        remember(self.latency_done, key, True)
+        # The image's stamp (vision's clock), the twist's (the controller's) and the logger's receive
+        # time of the features: one host's clock when the processes share it, as in a simulated run.
+        rr.log("plots/latency/image_to_twist_ms", rr.Scalars((m.utime - m.features_utime) * 1e-3))
+        received = self.features_logged.get(key)
+        if received is not None:
+            rr.log("plots/latency/image_to_features_ms", rr.Scalars((received - m.features_utime) * 1e-3))
+            rr.log("plots/latency/features_to_twist_ms", rr.Scalars((m.utime - received) * 1e-3))
+
+    def _vision_status_t(self, log_us, m):
+        """The vision stage's own timing (issue 11's message): every number it carries, as it names it."""
+        for field in m.__slots__:
+            value = getattr(m, field)
+            if field not in ("utime", "seq") and isinstance(value, (int, float)) and not isinstance(value, bool):
+                rr.log(f"plots/latency/vision/{field}", rr.Scalars(value))
 
     def _joint_state_t(self, log_us, m):
         """The arm: joint angles as plots; with a robot file, its links and flange in the world."""
@@ -203,6 +247,6 @@ class RunRecorder:
         if not self.flange_axes_logged:
             rr.log("world/arm/flange", rr.TransformAxes3D(0.08), static=True)
             self.flange_axes_logged = True
-        self.flange_path.append(T_world_flange[:3, 3])
+        extend_path(self.flange_path, T_world_flange[:3, 3])
         if len(self.flange_path) % 10 == 1:
             rr.log("world/arm/flange_path", rr.LineStrips3D([self.flange_path], colors=[(160, 160, 160)], radii=[0.002]))

@@ -70,6 +70,16 @@ def channel_counts(log):
     return counts
 
 
+def images_used(log):
+    """The images (features seq, utime) some twist was computed from (not a stale or no-features zero),
+    and the images whose FEATURES the log holds."""
+    from esmpy import lcm_log
+    used = {(m.features_seq, m.features_utime) for _, channel, m in lcm_log.read_log(log)
+            if channel == "TWIST" and m.features_seq >= 0 and m.status not in (3, 4)}
+    logged = {(m.seq, m.utime) for _, channel, m in lcm_log.read_log(log) if channel == "FEATURES"}
+    return used, logged
+
+
 def status_messages(log):
     from esmpy import lcm_log
     return [(t, m) for t, channel, m in lcm_log.read_log(log) if channel == "CONTROLLER_STATUS"]
@@ -108,6 +118,12 @@ def test(a):
         expected[(f"/plots/twist/angular/{axis}", "Scalars")] = counts["TWIST"]
     for key, n in expected.items():
         check(n > 0 and rows[key] == n, f"{key[0]} holds {rows[key]} {key[1]} rows, one per message ({n})")
+    used, with_features = images_used(a.demo.log)
+    for series, images in (("image_to_twist_ms", used), ("image_to_features_ms", used & with_features),
+                           ("features_to_twist_ms", used & with_features)):
+        key = (f"/plots/latency/{series}", "Scalars")
+        check(rows[key] == len(images) > 0, f"{key[0]} holds {rows[key]} rows, one per image the controller used "
+                                          f"({len(images)})")
     check(rows[("/world/tags/tag_0", "LineStrips3D")] == 1, "the scene's tag 0 is drawn once (static)")
     check(rows[("/world/camera_path", "LineStrips3D")] > 0, "the camera path is drawn")
 
