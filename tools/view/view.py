@@ -88,6 +88,7 @@ def blueprint(rrb):
 def open_sinks(rr, rrb, a):
     """Where the recording goes; returns the web viewer when --web serves one."""
     rr.init("esmservo", default_blueprint=blueprint(rrb))
+    rr.set_log_time_enabled(False)  # Rerun's own "when logged" stamp would only be confused with the run's time
     if a.web:
         from web_viewer import WebViewer
         web = WebViewer(dict(os.environ), a.web_port, a.grpc_port)
