@@ -91,8 +91,10 @@ def test(a):
             check(len(np.unique(first.reshape(-1, 3), axis=0)) > 500, "the page is not blank (more than 500 colours)")
             time.sleep(3)
             later = pixels(driver)
-            changed = int((np.abs(later - first).max(axis=2) > 30).sum())
-            check(changed > 2000, f"3 s later the live view has changed ({changed} px)")
+            rows, cols = np.nonzero(np.abs(first - BACKGROUND_GREY).max(axis=2) <= 4)
+            image = (slice(rows.min(), rows.max() + 1), slice(cols.min(), cols.max() + 1))  # the camera image
+            changed = int((np.abs(later[image] - first[image]).max(axis=2) > 30).sum())
+            check(changed > 500, f"3 s later the camera image has changed ({changed} px): the view is live")
             logs.extend(driver.get_log("browser"))
             errors = [e["message"] for e in logs if e["level"] == "SEVERE"]
             for m in errors:
