@@ -107,11 +107,15 @@ def open_sinks(rr, rrb, a):
 
 def replay(a, recorder, decoder):
     n = 0
-    for log_us, channel, msg in lcm_log.read_log(a.log, decoder):
+    read = lcm_log.LogSummary()
+    for log_us, channel, msg in lcm_log.read_log(a.log, decoder, read):
         recorder.on_message(log_us, channel, msg)
         n += 1
         if n % 2000 == 0:
             print(f"view: {n} messages", file=sys.stderr, flush=True)
+    if read.end != "complete":
+        print(f"view: the log is {read.end} at byte {read.offset} ({read.problem}); "
+              f"the {read.events} events before it are shown", file=sys.stderr)
     return n
 
 

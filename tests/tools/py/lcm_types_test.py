@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """The Python types that lcm-gen generates (build/python/esm), through esmpy: one message of every type
 published with PyPI's lcm and logged by Debian's lcm-logger (LCM 1.3.1) decodes from that log to the
-same field values, by fingerprint; and malformed packets are refused and counted, never raised."""
+same field values, by fingerprint; malformed packets are refused and counted, never raised; and a
+damaged copy of the log (cut short, an event claiming 2^31 - 1 bytes, a lost sync word, an
+impossible channel length) gives the events before the damage and says what and where."""
+import struct
 import subprocess
 import sys
 import time
@@ -79,6 +82,37 @@ def test(a):
           "a truncated TWIST packet is refused")
     check(sum(n for reason, n in decoder.refused.items() if "malformed" in reason) == 2,
           f"both malformed packets are counted: {dict(decoder.refused)}")
+    damaged_logs(log)
+
+
+def damaged_logs(log):
+    from esmpy import lcm_log
+    whole = log.read_bytes()
+    starts, offset = [], 0  # each event's first byte
+    while offset < len(whole):
+        starts.append(offset)
+        _, _, _, channel_length, data_length = struct.unpack_from(">Iqqii", whole, offset)
+        offset += 28 + channel_length + data_length
+    third = starts[2]
+
+    def variant(name, data, events, end, offset):
+        path = log.with_name(f"{name}.lcmlog")
+        path.write_bytes(data)
+        summary = lcm_log.LogSummary()
+        got = list(lcm_log.events(path, summary))
+        check(len(got) == events and (summary.end, summary.offset) == (end, offset), f"{name}: {summary}")
+
+    claims_everything = bytearray(whole)
+    struct.pack_into(">i", claims_everything, third + 24, 0x7FFFFFFF)
+    no_sync = bytearray(whole)
+    no_sync[third] ^= 0xFF
+    long_channel = bytearray(whole)
+    struct.pack_into(">i", long_channel, third + 20, 64)
+    variant("cut_inside_the_third_event", whole[:third + 30], 2, "truncated", third)
+    variant("third_event_claims_2gb", bytes(claims_everything), 2, "truncated", third)
+    variant("third_event_without_sync", bytes(no_sync), 2, "damaged", third)
+    variant("third_event_channel_of_64_bytes", bytes(long_channel), 2, "damaged", third)
+    variant("complete", whole, len(starts), "complete", 0)
 
 
 if __name__ == "__main__":
