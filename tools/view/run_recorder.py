@@ -11,6 +11,7 @@ Entities (what the panels of view.py show):
   world/camera/image/detected    the detected corners, one row per FEATURES, coloured by tag
   world/camera/image/desired     the desired corners, one row per CONTROLLER_CONFIG
   world/camera/image/error       arrows from each detected corner to its desired place
+  world/camera/image/tracks      each corner's path in the image so far (at most 10 updates a second)
   world/camera_path              the camera's path so far (a line strip, at most 10 updates a second)
   world/desired_camera           the desired camera pose, fitted to the desired features' 3-D points
   world/arm/{links,joints,flange,flange_path}   the arm of JOINT_STATE, with a robot file (arm_model.py)
@@ -35,6 +36,7 @@ TAG_COLOURS = [(255, 0, 0), (0, 200, 0), (0, 80, 255), (255, 200, 0), (255, 0, 2
 STATES = ["waiting", "servoing", "converged", "stale", "fault"]
 PATH_UPDATE_US = 100_000
 PATH_STEP_M = 0.0005
+TRACK_STEP_PX = 0.25
 PATH_POINTS = 20000
 # twist_t statuses computed from an image's features (motion, or zero because of what they held):
 # the first such twist of each image ends its image -> twist latency (as tools/launch/timing_report.py).
@@ -50,10 +52,10 @@ def remember(recent, key, value):
         recent.popitem(last=False)
 
 
-def extend_path(path, point):
-    """Appends a point that moved at least PATH_STEP_M, keeping the newest PATH_POINTS: a path stays
-    drawable on an endless live run."""
-    if path and np.linalg.norm(np.subtract(point, path[-1])) < PATH_STEP_M:
+def extend_path(path, point, step=None):
+    """Appends a point that moved at least `step` (PATH_STEP_M), keeping the newest PATH_POINTS: a
+    path stays drawable on an endless live run."""
+    if path and np.linalg.norm(np.subtract(point, path[-1])) < (PATH_STEP_M if step is None else step):
         return
     path.append(tuple(point))
     del path[:-PATH_POINTS]
@@ -81,6 +83,8 @@ class RunRecorder:
         self.latency_done = OrderedDict()     # (seq, utime) of images whose first twist was seen
         self.path = []
         self.path_logged_us = None
+        self.tracks = {}             # (tag_id, corner) -> the corner's path in the image so far
+        self.tracks_logged_us = None
         self.state = None
         self.flange_path = []
         self.counts = {}
@@ -157,6 +161,13 @@ class RunRecorder:
         colours = [tag_colour(p.tag_id) for p in points]
         rr.log("world/camera/image/detected",
                rr.Points2D(uv, colors=colours, radii=[4.0], labels=[f"{p.tag_id}.{p.corner}" for p in points]))
+        for p in points:
+            extend_path(self.tracks.setdefault((p.tag_id, p.corner), []), (p.u, p.v), step=TRACK_STEP_PX)
+        if self.tracks_logged_us is None or log_us - self.tracks_logged_us >= PATH_UPDATE_US:
+            keys = sorted(self.tracks)
+            rr.log("world/camera/image/tracks", rr.LineStrips2D([self.tracks[k] for k in keys], radii=[0.8],
+                                                               colors=[tag_colour(k[0]) for k in keys]))
+            self.tracks_logged_us = log_us
         matched = [(p, self.desired[(p.tag_id, p.corner)]) for p in points if (p.tag_id, p.corner) in self.desired]
         rr.log("world/camera/image/error",
                rr.Arrows2D(origins=[[p.u, p.v] for p, _ in matched],

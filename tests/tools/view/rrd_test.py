@@ -126,6 +126,7 @@ def test(a):
                                           f"({len(images)})")
     check(rows[("/world/tags/tag_0", "LineStrips3D")] == 1, "the scene's tag 0 is drawn once (static)")
     check(rows[("/world/camera_path", "LineStrips3D")] > 0, "the camera path is drawn")
+    check(rows[("/world/camera/image/tracks", "LineStrips2D")] > 0, "the corners' paths in the image are drawn")
 
     # On the log's own time: each error sample sits at its message's receive time in the log.
     code, verbose = rrd(a, "print", "-vvv", str(logged))
