@@ -39,3 +39,18 @@ def rerun_environment(build):
     import os
     from esmpy import rerun_env
     return dict(os.environ, **rerun_env.environment(build))
+
+
+def check_analytics_off(build):
+    """Rerun, asked through its own CLI in the project's environment, says its analytics are off and
+    use the build folder's configuration, and no event waits in its queue."""
+    import json
+    import subprocess
+    from esmpy import rerun_env
+    out = subprocess.run([str(Path(build) / "venv" / "bin" / "rerun"), "analytics", "config"],
+                         env=rerun_environment(build), capture_output=True, text=True, timeout=30).stdout
+    config = json.loads(out[out.index("{"):out.rindex("}") + 1])
+    check(config["analytics_enabled"] is False and config["config_file_path"] == str(rerun_env.config_file(build)),
+          f"rerun analytics config: enabled {config['analytics_enabled']}, from {config['config_file_path']}")
+    queued = sorted(rerun_env.event_queue(build).glob("*.json"))
+    check(not queued, f"no analytics event is queued in {rerun_env.event_queue(build)} ({len(queued)})")

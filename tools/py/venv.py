@@ -28,6 +28,8 @@ def ensure(build):
     stamp = venv / "requirements.sha256"
     wanted = hashlib.sha256(REQUIREMENTS.read_bytes()).hexdigest()
     if python.exists() and stamp.exists() and stamp.read_text().strip() == wanted:
+        if not rerun_env.analytics_disabled(build):
+            disable_analytics(venv, build)
         return python
     if not python.exists():
         log(f"creating the Python environment {venv}")
@@ -52,9 +54,15 @@ def ensure(build):
 
 
 def disable_analytics(venv, build):
+    rerun_env.write_disabled_config(build)
     env = dict(os.environ, **rerun_env.environment(build))
     subprocess.run([str(venv / "bin" / "rerun"), "analytics", "disable"], env=env, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if not rerun_env.analytics_disabled(build):
+        sys.exit(f"[esm] error: Rerun's analytics are not off in {rerun_env.config_file(build)}")
+    # Events queued by an older set-up that ran Rerun before its configuration existed: never to be sent.
+    for queued in rerun_env.event_queue(build).glob("*.json"):
+        queued.unlink()
     log(f"Rerun's analytics disabled in {rerun_env.config_file(build)}")
 
 

@@ -10,7 +10,7 @@ from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from viewer_test_support import ROOT, check, rerun_environment, run  # noqa: E402
+from viewer_test_support import ROOT, check, check_analytics_off, rerun_environment, run  # noqa: E402
 
 CHUNK = re.compile(r"with (\d+) rows .* - (/\S+) - data columns: \[(.*)\]")
 
@@ -138,6 +138,8 @@ def test(a):
     values = [float(r["Scalars:scalars"].strip("[]")) for r in sorted(samples, key=lambda r: microseconds(r["receive_time"]))]
     check(all(abs(v - m.error_px_max) <= 1e-9 * max(1.0, m.error_px_max) for v, (_, m) in zip(values, statuses)),
           "each error sample holds its message's error_px_max")
+
+    check_analytics_off(a.build)
 
     code, text = rrd(a, "print", str(rendered))
     rows = rows_by_entity(text)

@@ -16,7 +16,7 @@ import numpy as np
 from PIL import Image
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from viewer_test_support import ROOT, check, run, system_harness, wait_for  # noqa: E402
+from viewer_test_support import ROOT, check, check_analytics_off, run, system_harness, wait_for  # noqa: E402
 
 BACKGROUND_GREY = 160    # sim/render RenderOptions::background
 TAG_0_RGB = (255, 0, 0)  # tools/view/run_recorder.py TAG_COLOURS[0]
@@ -115,6 +115,7 @@ def test(a):
             viewer.terminate()
             viewer.wait(timeout=10)
             s.stop()
+    check_analytics_off(a.build)
 
 
 if __name__ == "__main__":
