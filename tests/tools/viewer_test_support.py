@@ -12,12 +12,14 @@ from system_harness import Failure, check, wait_for  # noqa: E402,F401
 
 
 class Demo:
-    """The demo run's files: a log with images, and the same log with its IMAGE events removed."""
+    """The demo run's files: a log with images, the same log with its IMAGE events removed, and the
+    same log with hostile messages added (record_demo_log.py says which)."""
 
     def __init__(self, folder):
         self.dir = Path(folder)
         self.log = self.dir / "run.lcmlog"
         self.log_without_images = self.dir / "run_without_images.lcmlog"
+        self.hostile_log = self.dir / "run_with_hostile_messages.lcmlog"
 
 
 def run(test):

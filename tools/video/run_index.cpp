@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <span>
+#include <optional>
 
 #include "esm/camera_pose_t.hpp"
 #include "esm/controller_config_t.hpp"
@@ -16,29 +16,45 @@ namespace {
 
 bool finite(double x) { return std::isfinite(x); }
 
-// The image header alone, once the whole packet has passed safe_decode's checks: the pixels are
-// read in the second pass, one image at a time.
-bool image_header(const LogEvent& e, std::int64_t& seq, std::int64_t& utime) {
-  const std::span<const std::uint8_t> bytes(e.data);
-  if (check_wire(bytes, image_t::getHash(), wire::layout<image_t>()) != DecodeStatus::ok) return false;
-  __int64_t_decode_array(bytes.data(), 8, 8, &utime, 1);
-  __int64_t_decode_array(bytes.data(), 16, 8, &seq, 1);
-  return true;
-}
+// A corner to draw: finite and within a million pixels (further out it is off any image, and the
+// drawing's fixed-point coordinates would overflow).
+bool drawable(double u, double v) { return finite(u) && finite(v) && std::abs(u) < 1e6 && std::abs(v) < 1e6; }
+
+bool image_sized(const ImageHeader& a, const ImageHeader& b) { return a.width == b.width && a.height == b.height; }
 
 }  // namespace
 
+const char* image_problem(const ImageHeader& image) {
+  const int channels = image.pixel_format == image_t::PIXEL_FORMAT_GRAY8 ? 1
+                       : image.pixel_format == image_t::PIXEL_FORMAT_RGB8 || image.pixel_format == image_t::PIXEL_FORMAT_BGR8
+                           ? 3
+                           : 0;
+  if (channels == 0) return "image of an unknown pixel format";
+  if (image.width <= 0 || image.height <= 0) return "image of no size";
+  if (static_cast<long>(image.stride) < static_cast<long>(image.width) * channels) return "image stride shorter than a row";
+  if (static_cast<long>(image.stride) * image.height > image.data_size) return "image rows overrun its data";
+  return nullptr;
+}
+
 RunIndex index_log(const std::string& path) {
   RunIndex run;
+  std::optional<ImageHeader> first_image;
   run.read = for_each_event(path, [&](const LogEvent& e) {
-    std::int64_t seq = 0, utime = 0;
-    if (image_header(e, seq, utime)) {
-      run.images.push_back({e.timestamp, utime, seq, std::nullopt});
+    if (image_t m; decode_as(e, m)) {
+      const ImageHeader header{m.width, m.height, m.stride, m.pixel_format, static_cast<long>(m.data.size())};
+      if (const char* problem = image_problem(header)) {
+        ++run.skipped[problem];
+      } else if (first_image && !image_sized(*first_image, header)) {
+        ++run.skipped["image of another size than the first"];
+      } else {
+        if (!first_image) first_image = header;
+        run.images.push_back({e.timestamp, m.utime, m.seq, std::nullopt});
+      }
     } else if (features_t m; decode_as(e, m)) {
       FeatureFrame f{e.timestamp, m.utime, m.seq, {}};
       for (const auto& p : m.points) {
-        if (finite(p.u) && finite(p.v)) f.corners.push_back({p.tag_id, p.corner, p.u, p.v});
-        else ++run.skipped["non-finite detected corner"];
+        if (drawable(p.u, p.v)) f.corners.push_back({p.tag_id, p.corner, p.u, p.v});
+        else ++run.skipped["detected corner not finite or beyond a million pixels"];
       }
       run.features.push_back(std::move(f));
     } else if (camera_pose_t m; decode_as(e, m)) {
@@ -57,8 +73,8 @@ RunIndex index_log(const std::string& path) {
       if (!run.desired.empty() || !run.law.empty()) return;  // one controller's goal per video
       run.law = m.law;
       for (const auto& p : m.desired) {
-        if (finite(p.u) && finite(p.v)) run.desired.push_back({p.tag_id, p.corner, p.u, p.v});
-        else ++run.skipped["non-finite desired corner"];
+        if (drawable(p.u, p.v)) run.desired.push_back({p.tag_id, p.corner, p.u, p.v});
+        else ++run.skipped["desired corner not finite or beyond a million pixels"];
       }
     }
   });

@@ -53,13 +53,22 @@ struct FrameSource {
   std::optional<Eigen::Isometry3d> pose;   // else: render the scene from here
 };
 
+// Why a logged image cannot be a frame, or nullptr when it can: a pixel format other than GRAY8,
+// RGB8 and BGR8, a non-positive size, a stride shorter than a row, or rows that overrun the data.
+struct ImageHeader {
+  int width = 0, height = 0, stride = 0, pixel_format = 0;
+  long data_size = 0;
+};
+const char* image_problem(const ImageHeader& image);
+
 struct RunIndex {
   std::vector<FeatureFrame> features;      // in log order
   std::vector<PoseSample> poses;
   std::vector<StatusSample> statuses;
   std::vector<Corner> desired;             // from the first CONTROLLER_CONFIG
   std::string law;
-  std::vector<FrameSource> images;         // each IMAGE's seq and times, in log order
+  std::vector<FrameSource> images;         // each usable IMAGE's seq and times, in log order (all of
+                                           // the first one's size: a video has one size)
   std::map<std::string, long> skipped;     // reason -> count: messages that could not be used
   LogSummary read;                         // how the log ended: complete, cut short or damaged
 };

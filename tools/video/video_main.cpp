@@ -53,13 +53,9 @@ std::optional<int> parse(int argc, char** argv, Config& c) {
   return std::nullopt;
 }
 
-// The logged image as a cv::Mat, or empty if the message contradicts itself.
+// The logged image as a BGR or grey cv::Mat; run_index has checked its header (image_problem).
 cv::Mat image_of(const esm::image_t& m) {
   const int type = m.pixel_format == esm::image_t::PIXEL_FORMAT_GRAY8 ? CV_8UC1 : CV_8UC3;
-  const int bytes_per_pixel = type == CV_8UC1 ? 1 : 3;
-  if (m.width <= 0 || m.height <= 0 || m.stride < m.width * bytes_per_pixel ||
-      static_cast<long>(m.data.size()) < static_cast<long>(m.stride) * m.height)
-    return {};
   cv::Mat view(m.height, m.width, type, const_cast<std::uint8_t*>(m.data.data()), static_cast<std::size_t>(m.stride));
   cv::Mat image = view.clone();
   if (m.pixel_format == esm::image_t::PIXEL_FORMAT_RGB8) cv::cvtColor(image, image, cv::COLOR_RGB2BGR);
@@ -138,19 +134,16 @@ int run(const Config& c) {
       emit(renderer->render(*scene, *f.pose), f, it == features_by_utime.end() ? nullptr : it->second);
     }
   } else {
-    long unreadable = 0;
+    // The images the index kept, in order: the same events, matched by receive time and seq.
+    std::size_t next = 0;
     esm::for_each_event(log, [&](const esm::LogEvent& e) {
       esm::image_t m;
-      if (!esm::decode_as(e, m)) return;
-      const cv::Mat camera = image_of(m);
-      if (camera.empty()) {
-        ++unreadable;
+      if (next == frames.size() || e.timestamp != frames[next].log_us || !esm::decode_as(e, m) ||
+          m.seq != frames[next].image_seq)
         return;
-      }
       const auto it = features_by_seq.find(m.seq);
-      emit(camera, {e.timestamp, m.utime, m.seq, std::nullopt}, it == features_by_seq.end() ? nullptr : it->second);
+      emit(image_of(m), frames[next++], it == features_by_seq.end() ? nullptr : it->second);
     });
-    if (unreadable) std::fprintf(stderr, "esm-video: skipped %ld images whose size contradicts their header\n", unreadable);
   }
   std::printf("wrote %s (%zu frames, %.3f fps)\n", out.c_str(), written, fps);
   return 0;

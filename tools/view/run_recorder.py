@@ -24,7 +24,7 @@ Entities (what the panels of view.py show):
   plots/arm/joint_<i>            JOINT_STATE joint angles, rad
   controller/state               the state as a state timeline; log/controller its changes in words
 """
-from collections import OrderedDict
+from collections import Counter, OrderedDict
 
 import numpy as np
 import rerun as rr
@@ -61,6 +61,11 @@ def extend_path(path, point, step=None):
     del path[:-PATH_POINTS]
 
 
+def drawable(u, v):
+    """A corner to draw: finite and within a million pixels (as esm-video's run_index.cpp)."""
+    return bool(np.isfinite(u) and np.isfinite(v) and abs(u) < 1e6 and abs(v) < 1e6)
+
+
 def tag_colour(tag_id):
     return TAG_COLOURS[tag_id % len(TAG_COLOURS)]
 
@@ -88,6 +93,7 @@ class RunRecorder:
         self.state = None
         self.flange_path = []
         self.counts = {}
+        self.skipped = Counter()     # what could not be drawn, by reason (view.py reports it)
         self._log_static()
 
     # -- static parts -----------------------------------------------------------------------------
@@ -127,6 +133,7 @@ class RunRecorder:
     def _camera_pose_t(self, log_us, m):
         q = np.array(m.orientation, float)
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(m.position)) and np.linalg.norm(q) > 0.5):
+            self.skipped["CAMERA_POSE not finite or not a rotation"] += 1
             return
         q /= np.linalg.norm(q)
         rr.log("world/camera", rr.Transform3D(translation=m.position, quaternion=[q[1], q[2], q[3], q[0]]))
@@ -139,9 +146,11 @@ class RunRecorder:
     def _image_t(self, log_us, m):
         formats = {1: (1, None), 2: (3, "RGB"), 3: (3, "BGR")}
         if m.pixel_format not in formats or m.width <= 0 or m.height <= 0:
+            self.skipped["IMAGE of an unknown pixel format or no size"] += 1
             return
         channels, order = formats[m.pixel_format]
         if m.stride < m.width * channels or len(m.data) < m.stride * m.height:
+            self.skipped["IMAGE whose rows overrun its data"] += 1
             return
         rows = np.frombuffer(m.data, np.uint8)[: m.stride * m.height].reshape(m.height, m.stride)
         pixels = rows[:, : m.width * channels].reshape(m.height, m.width, channels)
@@ -156,7 +165,8 @@ class RunRecorder:
 
     def _features_t(self, log_us, m):
         remember(self.features_logged, (m.seq, m.utime), log_us)
-        points = [p for p in m.points if np.isfinite(p.u) and np.isfinite(p.v)]
+        points = [p for p in m.points if drawable(p.u, p.v)]
+        self.skipped["FEATURES corner not finite or beyond a million pixels"] += len(m.points) - len(points)
         uv = np.array([[p.u, p.v] for p in points]).reshape(-1, 2)
         colours = [tag_colour(p.tag_id) for p in points]
         rr.log("world/camera/image/detected",
@@ -184,7 +194,9 @@ class RunRecorder:
         return self.poses[max(earlier)] if earlier else None
 
     def _controller_config_t(self, log_us, m):
-        self.desired = {(p.tag_id, p.corner): (p.u, p.v) for p in m.desired if np.isfinite(p.u) and np.isfinite(p.v)}
+        good = [p for p in m.desired if drawable(p.u, p.v)]
+        self.skipped["CONTROLLER_CONFIG corner not finite or beyond a million pixels"] += len(m.desired) - len(good)
+        self.desired = {(p.tag_id, p.corner): (p.u, p.v) for p in good}
         keys = sorted(self.desired)
         rr.log("world/camera/image/desired",
                rr.Points2D([self.desired[k] for k in keys], colors=[tag_colour(k[0]) for k in keys], radii=[7.0],

@@ -194,8 +194,8 @@ def main(argv):
         n = replay(a, recorder, decoder) if a.log else watch(a, recorder, decoder)
         counts = ", ".join(f"{c} {k}" for k, c in sorted(recorder.counts.items()))
         print(f"view: {n} messages ({counts})", file=sys.stderr)
-        for reason, count in sorted(decoder.refused.items()):
-            if not reason.startswith("LCM_SELF_TEST"):
+        for reason, count in sorted(decoder.refused.items()) + sorted(recorder.skipped.items()):
+            if count and not reason.startswith("LCM_SELF_TEST"):
                 print(f"view: skipped {count}: {reason}", file=sys.stderr)
         rr.get_global_data_recording().flush(timeout_sec=30)
         if a.save:

@@ -2,7 +2,8 @@
 """esm-video on the demo log, read back with Debian's OpenCV: one frame per logged image, at the camera's
 rate from the images' own utimes; the first frame has its tag's colour at every corner the log detected
 in the first image and the camera's grey elsewhere; and the same log without images gives one frame per
-FEATURES message whose camera image matches the logged one (same renderer, same pose)."""
+FEATURES message whose camera image matches the logged one (same renderer, same pose); and the demo
+log with hostile messages added (viewer.view.demo_log) gives the same frames and says what it skipped."""
 import subprocess
 import sys
 from pathlib import Path
@@ -64,6 +65,21 @@ def test(a):
     difference = np.abs(first[CAPTION_ROWS:height].astype(int) - again[0][CAPTION_ROWS:height].astype(int)).mean()
     check(difference <= 2.0, f"the re-rendered first frame matches the logged one: mean difference {difference:.2f} "
                              "grey levels (at most 2)")
+    hostile(a, tool, out, len(images), rate)
+
+
+def hostile(a, tool, out, n_images, rate):
+    result = subprocess.run([tool, str(a.demo.hostile_log), str(out / "hostile.mp4")], capture_output=True, text=True,
+                            timeout=60)
+    print(result.stderr, end="")
+    check(result.returncode == 0, "esm-video writes the video of the hostile log")
+    got, fps = frames(out / "hostile.mp4")
+    check(len(got) == n_images, f"its {len(got)} frames are the {n_images} good images")
+    check(abs(fps - rate) <= 0.01 * rate, f"at the good images' rate: {fps:.3f} fps")
+    for said in ("skipped 2: detected corner not finite or beyond a million pixels",
+                 "skipped 1: image of an unknown pixel format", "skipped 1: image rows overrun its data",
+                 "skipped 1: image of another size than the first"):
+        check(said in result.stderr, f"it says it skipped: {said}")
 
 
 if __name__ == "__main__":

@@ -62,6 +62,21 @@ def microseconds(text):
     return int(seconds) * 1_000_000 + int((fraction + "000000000")[:9]) // 1000
 
 
+def hostile(a, out):
+    path = out / "hostile.rrd"
+    result = subprocess.run([sys.executable, str(ROOT / "tools" / "view" / "view.py"), str(a.demo.hostile_log),
+                             "--save", str(path), "--build", str(a.build)], capture_output=True, text=True, timeout=60)
+    print(result.stderr, end="")
+    check(result.returncode == 0 and "Warning" not in result.stderr, "the viewer records the log with hostile messages")
+    for said in ("skipped 2: FEATURES corner not finite or beyond a million pixels",
+                 "skipped 1: IMAGE of an unknown pixel format or no size", "skipped 1: IMAGE whose rows overrun its data"):
+        check(said in result.stderr, f"it says it {said}")
+    code, text = rrd(a, "print", str(path))
+    images = rows_by_entity(text)[("/world/camera/image", "EncodedImage")]
+    n = channel_counts(a.demo.hostile_log)["IMAGE"]
+    check(code == 0 and images == n - 2, f"it holds {images} images: the {n} logged but the two unusable ones")
+
+
 def channel_counts(log):
     import lcm
     events = lcm.EventLog(str(log), "r")
@@ -139,6 +154,7 @@ def test(a):
     check(all(abs(v - m.error_px_max) <= 1e-9 * max(1.0, m.error_px_max) for v, (_, m) in zip(values, statuses)),
           "each error sample holds its message's error_px_max")
 
+    hostile(a, out)
     check_analytics_off(a.build)
 
     code, text = rrd(a, "print", str(rendered))

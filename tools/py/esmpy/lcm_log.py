@@ -1,7 +1,7 @@
 """LCM messages decoded by their type's fingerprint (not by channel name, as tools/logs does), from a
 log file or from the bus. Nothing from a log or the bus is trusted: a log is read with its headers
 checked against the file, and a packet that fails to decode is counted by reason, never raised.
-Standard library only, besides the generated types."""
+Standard library only, besides the generated types (Debian's python3 can use it too)."""
 import os
 import struct
 from collections import Counter
@@ -92,6 +92,14 @@ def read_log(path, decoder=None, summary=None):
         msg = decoder.decode(channel, data)
         if msg is not None:
             yield timestamp, channel, msg
+
+
+def write_log(path, events):
+    """Writes (timestamp_us, channel, data) events as an LCM log (for tests and log surgery)."""
+    with open(path, "wb") as f:
+        for number, (timestamp, channel, data) in enumerate(events):
+            name = channel.encode()
+            f.write(HEADER.pack(SYNC, number, timestamp, len(name), len(data)) + name + bytes(data))
 
 
 def count_channels(path):
