@@ -31,9 +31,6 @@ find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 # Found once here: Debian's apriltag export set refuses a second find_package in a sibling folder.
 find_package(apriltag REQUIRED)
 
-enable_testing()
-find_package(GTest REQUIRED)
-include(GoogleTest)
 
 add_subdirectory(common)
 add_subdirectory(lcmtypes)
@@ -44,4 +41,25 @@ add_subdirectory(vision)
 add_subdirectory(scene)
 add_subdirectory(messages)
 add_subdirectory(tools)
-add_subdirectory(tests)
+# Tests (BUILD_TESTING, on by default through CTest) need GoogleTest; a consumer that only builds
+# and installs the libraries does not.
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+# What another CMake project gets from find_package(esmservo): the maths and the control laws
+# (esm::esm_math, esm::esm_control: servo_step and the registry of laws), which need Eigen only.
+# The processes and tools install to bin/, the scenes to share/esmservo/.
+install(TARGETS esm_math esm_control esm_warnings EXPORT esmservoTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT esmservoTargets NAMESPACE esm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/esmservo)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/esmservoConfig.cmake.in ${PROJECT_BINARY_DIR}/esmservoConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/esmservo)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/esmservoConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/esmservoConfig.cmake ${PROJECT_BINARY_DIR}/esmservoConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/esmservo)
+install(DIRECTORY scene/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/esmservo)

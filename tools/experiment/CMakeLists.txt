@@ -19,3 +19,4 @@ add_executable(esm-experiment
   cli/sweep_command.cpp
   cli/convergence_command.cpp)
 target_link_libraries(esm-experiment PRIVATE esm_experiment esm_domain esm_common nlohmann_json::nlohmann_json esm_warnings)
+install(TARGETS esm-experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

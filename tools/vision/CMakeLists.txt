@@ -6,3 +6,4 @@ target_link_libraries(esm-render PRIVATE esm_render esm_scene esm_common esm_mes
 
 add_executable(esm-detect esm_detect.cpp)
 target_link_libraries(esm-detect PRIVATE esm_vision esm_scene esm_common esm_messages opencv_imgproc opencv_imgcodecs esm_warnings)
+install(TARGETS esm-render esm-detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

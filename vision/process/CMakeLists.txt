@@ -3,3 +3,4 @@
 # A hardware camera driver that publishes FEATURES, or IMAGE into `--source lcm`, replaces it.
 add_executable(esm-vision main.cpp)
 target_link_libraries(esm-vision PRIVATE esm_vision esm_render esm_scene esm_common esm_messages esm_warnings)
+install(TARGETS esm-vision RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
