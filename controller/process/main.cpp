@@ -33,6 +33,7 @@
 #include "esm/process_clock.hpp"
 #include "esm/process_main.hpp"
 #include "esm/publisher.hpp"
+#include "esm/rate_limited_log.hpp"
 #include "esm/receiver.hpp"
 #include "esm/stop_signal.hpp"
 
@@ -55,6 +56,7 @@ struct ProcessConfig {
   std::string scene = default_scene_path().string();
   Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
   int min_points = 4, max_points = 64;
+  int camera_id = 0;
   double converged_px = 0.5;
   int converged_frames = 10;
   std::string features_channel{channel::kFeatures}, twist_channel{channel::kTwist};
@@ -87,6 +89,7 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("scene", "scene file, for desired features from a pose", c.scene);
   flags.add("desired-pose", "desired T_world_camera: translation (m), rotation vector (rad)",
             std::span<double>(c.desired_pose.data(), 6), "TX,TY,TZ,RX,RY,RZ");
+  flags.add("camera-id", "the camera followed: features of any other camera_id are refused", c.camera_id);
   flags.add("min-points", "fewer matched points command zero", c.min_points);
   flags.add("max-points", "largest features message accepted", c.max_points);
   flags.add("converged-px", "px: the state is converged when every point is closer than this", c.converged_px);
@@ -171,7 +174,16 @@ int run(const ProcessConfig& pc) {
 
   auto latest = std::make_unique<LatestValue<FeatureFrame>>();
   const int max_points = config.max_points;
-  Receiver<features_t> features(lcm, pc.features_channel, "esm-controller", [&latest, max_points](const features_t& msg) {
+  NewFrameFilter new_frames(pc.camera_id);
+  std::atomic<std::int64_t> frames_refused{0};
+  RateLimitedLog refusals("esm-controller");
+  Receiver<features_t> features(lcm, pc.features_channel, "esm-controller", [&](const features_t& msg) {
+    if (const auto verdict = new_frames.check(msg.camera_id, msg.seq, msg.utime); verdict != NewFrameFilter::Verdict::accepted) {
+      frames_refused.store(new_frames.refused(), std::memory_order_relaxed);
+      refusals.report("features seq " + std::to_string(msg.seq) + " not stepped: " + std::string(describe(verdict)),
+                      monotonic_ns());
+      return;
+    }
     frame_from_message(msg, monotonic_ns(), max_points, latest->write_slot());
     latest->publish();
   });
@@ -227,7 +239,9 @@ int run(const ProcessConfig& pc) {
     }
     if (seq % status_every == 0) {
       const LoopSummary s = stats.take();
-      fill_status_message(tick, s, {seq + 1, schedule.missed()}, twist.utime, status);
+      fill_status_message(tick, s,
+                          {seq + 1, schedule.missed(), frames_refused.load(std::memory_order_relaxed), features.refused()},
+                          twist.utime, status);
       status_out.publish(status);
     }
     if (seq % config_every == 0 && seq > 0) config_out.publish(config_msg);

@@ -63,6 +63,8 @@ void fill_status_message(const TickResult& tick, const LoopSummary& timing, cons
   msg.period_max = timing.period_max;
   msg.jitter_p99 = timing.jitter_p99;
   msg.deadline_misses = counters.deadline_misses;
+  msg.frames_refused = counters.frames_refused;
+  msg.packets_refused = counters.packets_refused;
   msg.step_time_mean = timing.step_time_mean;
   msg.step_time_max = timing.step_time_max;
 }

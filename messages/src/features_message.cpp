@@ -11,6 +11,7 @@ FrameProblem frame_problem(PointProblem problem) {
     case PointProblem::bad_corner: return FrameProblem::bad_corner;
     case PointProblem::non_finite: return FrameProblem::non_finite;
     case PointProblem::non_positive_depth: return FrameProblem::non_positive_depth;
+    case PointProblem::out_of_range: return FrameProblem::out_of_range;
   }
   return FrameProblem::non_finite;
 }

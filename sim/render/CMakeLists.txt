@@ -1,5 +1,5 @@
 # esm_render: draws a scene's AprilTags with OSMesa (software GL), as an 8-bit grey camera image.
-# Only -lOSMesa: linking -lGL too routes the calls through GLVND and nothing renders (NOTES.md).
+# Only -lOSMesa: linking -lGL too routes the calls through GLVND and nothing renders (docs/dependencies.md).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(apriltag REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)

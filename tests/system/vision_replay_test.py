@@ -1,6 +1,6 @@
 """A log that holds the images (esm-vision --publish-images) replays the vision stage: the logged
 IMAGE messages played back into a fresh esm-vision --source lcm give the logged features again, bit
-for bit. Replays of large messages can lose some (NOTES.md), so only most need to come through."""
+for bit. Replays of large messages can lose some (docs/dependencies.md), so only most need to come through."""
 import subprocess
 import time
 

@@ -1,7 +1,10 @@
 #include "esm/desired_features.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <charconv>
+#include <cstdlib>
+#include <type_traits>
+#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,11 +19,9 @@ void normalise(DesiredFeatures& desired) {
     const std::string name = "desired point (tag " + std::to_string(p.key.tag_id) + ", corner " +
                              std::to_string(p.key.corner) + ")";
     if (i > 0 && desired[i - 1].key == p.key) throw std::invalid_argument(name + " is listed twice");
-    if (p.key.corner < 0 || p.key.corner > 3) throw std::invalid_argument(name + ": the corner must be 0..3");
-    if (!(std::isfinite(p.u) && std::isfinite(p.v) && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) {
-      throw std::invalid_argument(name + " has a non-finite value");
+    if (const PointProblem problem = check_point(p); problem != PointProblem::none) {
+      throw std::invalid_argument(name + ": " + std::string(describe(problem)));
     }
-    if (!(p.z > 0.0)) throw std::invalid_argument(name + " has a depth <= 0");
   }
 }
 
@@ -44,18 +45,50 @@ DesiredFeatures desired_from_scene(const Scene& scene, const Eigen::Isometry3d& 
   return desired;
 }
 
+namespace {
+
+// One whitespace-separated field, whole: "1,5" is not the integer 1, and "l" is not 1.
+template <typename Number>
+Number parse_field(const std::string& field, const char* what, const std::string& where) {
+  Number value{};
+  if constexpr (std::is_integral_v<Number>) {
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (error == std::errc() && end == field.data() + field.size()) return value;
+  } else {
+    char* end = nullptr;
+    value = std::strtod(field.c_str(), &end);
+    if (!field.empty() && end == field.c_str() + field.size()) return value;
+  }
+  throw std::runtime_error(where + ": the " + what + " '" + field + "' is not " +
+                           (std::is_integral_v<Number> ? "an integer" : "a number"));
+}
+
+}  // namespace
+
 DesiredFeatures load_desired_features(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read desired features from '" + path + "'");
   DesiredFeatures desired;
   std::string line;
+  static constexpr const char* kNames[] = {"tag_id", "corner", "u", "v", "x", "y", "z"};
   for (int number = 1; std::getline(in, line); ++number) {
     line = line.substr(0, line.find('#'));
-    std::istringstream fields(line);
+    std::istringstream stream(line);
+    std::vector<std::string> fields;
+    for (std::string field; stream >> field;) fields.push_back(field);
+    if (fields.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    if (fields.size() != 7) {
+      throw std::runtime_error(where + ": expected 'tag_id corner u v x y z', got " + std::to_string(fields.size()) +
+                               " fields");
+    }
     FeaturePoint p;
-    if (!(fields >> p.key.tag_id)) continue;
-    if (!(fields >> p.key.corner >> p.u >> p.v >> p.x >> p.y >> p.z)) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'tag_id corner u v x y z'");
+    p.key.tag_id = parse_field<int>(fields[0], kNames[0], where);
+    p.key.corner = parse_field<int>(fields[1], kNames[1], where);
+    double* values[] = {&p.u, &p.v, &p.x, &p.y, &p.z};
+    for (std::size_t k = 0; k < 5; ++k) *values[k] = parse_field<double>(fields[2 + k], kNames[2 + k], where);
+    if (const PointProblem problem = check_point(p); problem != PointProblem::none) {
+      throw std::runtime_error(where + ": " + std::string(describe(problem)));
     }
     desired.push_back(p);
   }

@@ -12,8 +12,38 @@ std::string_view describe(FrameProblem problem) {
     case FrameProblem::duplicate_key: return "malformed features: a (tag id, corner) listed twice";
     case FrameProblem::non_finite: return "invalid features: NaN or infinity in a coordinate or a depth";
     case FrameProblem::non_positive_depth: return "invalid features: a depth is zero or negative";
+    case FrameProblem::out_of_range: return "invalid features: a point no camera could see (depth, angle or pixel)";
   }
   return "unknown problem";
+}
+
+NewFrameFilter::Verdict NewFrameFilter::check(int camera_id, std::int64_t seq, std::int64_t utime) {
+  Verdict verdict = Verdict::accepted;
+  if (camera_id != camera_id_) {
+    verdict = Verdict::other_camera;
+  } else if (any_ && seq == seq_ && utime == utime_) {
+    verdict = Verdict::repeated;
+  } else if (any_ && !(utime > utime_ && seq != seq_)) {
+    verdict = Verdict::older;
+  }
+  if (verdict != Verdict::accepted) {
+    ++refused_;
+    return verdict;
+  }
+  any_ = true;
+  seq_ = seq;
+  utime_ = utime;
+  return verdict;
+}
+
+std::string_view describe(NewFrameFilter::Verdict verdict) {
+  switch (verdict) {
+    case NewFrameFilter::Verdict::accepted: return "a new image";
+    case NewFrameFilter::Verdict::repeated: return "the same image sent again";
+    case NewFrameFilter::Verdict::older: return "not newer than the last image (replayed or reordered)";
+    case NewFrameFilter::Verdict::other_camera: return "from another camera";
+  }
+  return "unknown verdict";
 }
 
 }  // namespace esm

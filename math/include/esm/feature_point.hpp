@@ -39,7 +39,15 @@ enum class PointProblem {
   bad_corner,          // a corner index outside 0..3
   non_finite,          // NaN or infinity in a coordinate or a depth
   non_positive_depth,  // Z <= 0: on or behind the camera
+  out_of_range,        // physically impossible for a camera looking at a workcell (limits below)
 };
+
+// What a real corner can be. A depth of 1e-300 m or x = 1e200 is a corrupt or hostile packet, and
+// would command an enormous twist through 1/Z in the interaction matrix.
+inline constexpr double kMinDepth = 1e-3;        // m
+inline constexpr double kMaxDepth = 1e3;         // m
+inline constexpr double kMaxNormalised = 10.0;   // |x|, |y|: 84 degrees off the optical axis
+inline constexpr double kMaxPixel = 1e5;         // |u|, |v|, px
 
 PointProblem check_point(const FeaturePoint& point);
 std::string_view describe(PointProblem problem);

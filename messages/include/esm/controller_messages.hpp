@@ -22,6 +22,8 @@ void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t
 struct LoopCounters {
   std::int64_t ticks = 0;
   std::int64_t deadline_misses = 0;
+  std::int64_t frames_refused = 0;
+  std::int64_t packets_refused = 0;
 };
 void fill_status_message(const TickResult& tick, const LoopSummary& timing, const LoopCounters& counters,
                          std::int64_t utime, controller_status_t& msg);

@@ -15,7 +15,7 @@ inline constexpr std::string_view kDefaultLcmUrl = "udpm://239.255.76.67:7667?tt
 std::string default_lcm_url();
 
 // The URL with recv_buf_size=bytes added, unless it already names one. LCM 1.3.1 keeps the kernel's
-// default socket buffer (about 200 KB), which silently drops every camera image (NOTES.md).
+// default socket buffer (about 200 KB), which silently drops every camera image (docs/dependencies.md).
 std::string with_receive_buffer(std::string_view url, long bytes);
 
 inline constexpr long kImageReceiveBuffer = 4 * 1024 * 1024;

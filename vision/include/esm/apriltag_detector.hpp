@@ -22,7 +22,7 @@ struct AprilTagOptions {
   float quad_sigma = 0.0f;        // Gaussian blur before segmentation, pixels (helps on noisy images)
   bool refine_edges = true;       // snap the quad's edges to the full-resolution gradients: keep it on
   double decode_sharpening = 0.25;
-  int nthreads = 1;               // 2 was slower than 1 on a 2-core machine (NOTES.md)
+  int nthreads = 1;               // 2 was slower than 1 on a 2-core machine (docs/dependencies.md)
   float min_decision_margin = 20.0f;  // reject decodes whose bits are this close to the threshold
   int max_hamming = 2;            // bits the decoder may correct; >= 3 costs hundreds of MB
 };

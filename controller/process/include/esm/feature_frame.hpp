@@ -23,6 +23,7 @@ enum class FrameProblem {
   duplicate_key,       // two points with the same (tag id, corner)
   non_finite,          // NaN or infinity in a coordinate or a depth
   non_positive_depth,  // Z <= 0
+  out_of_range,        // a point no camera could see (feature_point.hpp's limits)
 };
 
 std::string_view describe(FrameProblem problem);
@@ -37,6 +38,29 @@ struct FeatureFrame {
   FrameProblem problem = FrameProblem::none;
   std::array<FeaturePoint, kFrameCapacity> points{};
 };
+
+// Which arriving frames are new images. A frame re-sent with the same (seq, utime), a replayed older
+// one, or one from another camera is not: it must neither be stepped nor refresh the staleness clock,
+// or a stuck or replaying publisher would keep the last twist alive. A frame is new when its utime
+// (the sender's clock, compared only with that sender's earlier utimes) advances past the last
+// accepted frame's and its seq differs from it; a sender that restarts counts from seq 0 again, with
+// later utimes, and is accepted.
+class NewFrameFilter {
+ public:
+  enum class Verdict : std::uint8_t { accepted, repeated, older, other_camera };
+
+  // camera_id: the one camera followed; frames of any other are refused.
+  explicit NewFrameFilter(int camera_id = 0) : camera_id_(camera_id) {}
+  Verdict check(int camera_id, std::int64_t seq, std::int64_t utime);
+  std::int64_t refused() const { return refused_; }
+
+ private:
+  int camera_id_;
+  bool any_ = false;
+  std::int64_t seq_ = 0, utime_ = 0;
+  std::int64_t refused_ = 0;
+};
+std::string_view describe(NewFrameFilter::Verdict verdict);
 
 // The same image: stepping twice on one frame would advance the quasi-Newton laws' memory twice.
 inline bool same_image(const FeatureFrame& a, std::int64_t seq, std::int64_t utime) {
