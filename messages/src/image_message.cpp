@@ -36,8 +36,9 @@ int bytes_per_pixel(std::int8_t pixel_format) {
 std::string image_problem(const image_t& m) {
   const int bpp = bytes_per_pixel(m.pixel_format);
   if (bpp == 0) return "unknown pixel format " + std::to_string(int(m.pixel_format));
-  if (m.width < 3 || m.height < 3 || m.width > kMaxImageSide || m.height > kMaxImageSide) {
-    return "size " + std::to_string(m.width) + "x" + std::to_string(m.height) + " outside 3.." +
+  if (m.width < kMinImageSide || m.height < kMinImageSide || m.width > kMaxImageSide || m.height > kMaxImageSide) {
+    return "size " + std::to_string(m.width) + "x" + std::to_string(m.height) + " outside " +
+           std::to_string(kMinImageSide) + ".." +
            std::to_string(kMaxImageSide) + " px per side";
   }
   if (m.stride < m.width * bpp) return "stride " + std::to_string(m.stride) + " shorter than a row";

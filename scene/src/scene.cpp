@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -17,7 +18,14 @@ void validate(const Scene& scene) {
     const std::string name = "tag " + std::to_string(i) + " (id " + std::to_string(tag.id) + ")";
     if (tag.family.empty()) throw std::invalid_argument(name + ": empty family");
     if (tag.id < 0) throw std::invalid_argument(name + ": the id must be >= 0");
-    if (!(tag.side > 0.0)) throw std::invalid_argument(name + ": side must be > 0 (metres, the black square)");
+    if (!(tag.side > 0.0 && tag.side < 100.0)) {
+      throw std::invalid_argument(name + ": side must be in (0, 100) (metres, the black square)");
+    }
+    if (!tag.T_world_tag.matrix().allFinite()) throw std::invalid_argument(name + ": the pose is not finite");
+    if (tag.family != scene.tags.front().family) {
+      throw std::invalid_argument(name + ": family " + tag.family + " differs from " + scene.tags.front().family +
+                                  "; a scene holds one tag family (the detector looks for one)");
+    }
     if (!ids.insert(tag.id).second) throw std::invalid_argument(name + ": id listed twice");
   }
 }
@@ -26,7 +34,18 @@ namespace {
 
 double read_number(const cv::FileNode& node, const std::string& what) {
   if (!node.isReal() && !node.isInt()) throw std::runtime_error(what + " must be a number");
-  return static_cast<double>(node);
+  const double value = static_cast<double>(node);
+  if (!std::isfinite(value)) throw std::runtime_error(what + " must be finite");
+  return value;
+}
+
+// A tag id: a whole number that fits an int, never truncated (0.7 is not 0).
+int read_id(const cv::FileNode& node, const std::string& what) {
+  const double value = read_number(node, what);
+  if (value != std::floor(value) || value < 0 || value > 2147483647.0) {
+    throw std::runtime_error(what + " must be a whole number from 0 to 2147483647");
+  }
+  return static_cast<int>(value);
 }
 
 std::vector<double> read_numbers(const cv::FileNode& node, const std::string& what) {
@@ -48,8 +67,15 @@ CameraCalibration read_camera(const cv::FileNode& node, const std::filesystem::p
     if (node[key].empty()) throw std::runtime_error(std::string("camera: missing '") + key + "'");
     return read_number(node[key], std::string("camera.") + key);
   };
-  camera.pinhole = {number("fx"), number("fy"), number("cx"), number("cy"), static_cast<int>(number("width")),
-                    static_cast<int>(number("height"))};
+  auto side = [&](const char* key) {
+    if (node[key].empty()) throw std::runtime_error(std::string("camera: missing '") + key + "'");
+    try {
+      return read_image_side(node[key], std::string("camera.") + key);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
+    }
+  };
+  camera.pinhole = {number("fx"), number("fy"), number("cx"), number("cy"), side("width"), side("height")};
   if (!node["distortion"].empty()) camera.distortion = read_numbers(node["distortion"], "camera.distortion");
   return camera;
 }
@@ -59,7 +85,7 @@ Tag read_tag(const cv::FileNode& node, std::size_t index) {
   Tag tag;
   if (node["id"].empty()) throw std::runtime_error(name + ": missing 'id'");
   if (node["side"].empty()) throw std::runtime_error(name + ": missing 'side' (metres, the black square)");
-  tag.id = static_cast<int>(read_number(node["id"], name + ".id"));
+  tag.id = read_id(node["id"], name + ".id");
   tag.side = read_number(node["side"], name + ".side");
   if (!node["family"].empty()) tag.family = static_cast<std::string>(node["family"]);
   if (!node["pose"].empty()) {

@@ -68,6 +68,15 @@ TEST_F(BadInput, EmptyImageIsReportedNotThrown) {
   expect_same_corners(pipeline.process(make_frame(grey, 0, "after")), reference, 1e-9);
 }
 
+TEST_F(BadInput, ImagesTooSmallOrTooLargeForTheDetectorAreRefusedNotCrashed) {
+  for (const auto& [cols, rows] : {std::pair{1, 1}, std::pair{2, 2}, std::pair{300000, 2}, std::pair{2, 3}}) {
+    const ImageFeatures f = pipeline.process(make_frame(cv::Mat(rows, cols, CV_8UC1, cv::Scalar(128)), 0, "tiny"));
+    EXPECT_TRUE(contains(f.problem, "outside the 3..16384 px")) << cols << "x" << rows << ": " << f.problem;
+    EXPECT_TRUE(f.corners.empty());
+  }
+  expect_same_corners(pipeline.process(make_frame(grey, 0, "after")), reference, 1e-9);
+}
+
 TEST_F(BadInput, ColourImageIsConvertedAndDetectedAsItsGrey) {
   cv::Mat colour;
   cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);

@@ -124,5 +124,48 @@ TEST(Scene, LoadingErrorsNameTheFileAndTheProblem) {
   fs::remove_all(dir);
 }
 
+TEST(Scene, ValuesThatCannotBeACameraOrATagAreRefusedNotUsed) {
+  const fs::path dir = temp_dir();
+  const std::string head = "%YAML:1.0\n---\n";
+  const std::string camera = "camera: { fx: 600, fy: 600, cx: 319.5, cy: 239.5, width: 640, height: 480 }\n";
+  const std::string tag = "tags:\n  - { id: 1, side: 0.1 }\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {head + "camera: { fx: .nan, fy: 600, cx: 319.5, cy: 239.5, width: 640, height: 480 }\n" + tag, "finite"},
+      {head + "camera: { fx: 600, fy: 600, cx: .inf, cy: 239.5, width: 640, height: 480 }\n" + tag, "finite"},
+      {head + "camera: { fx: 600, fy: 600, cx: 319.5, cy: 239.5, width: abc, height: 480 }\n" + tag, "width"},
+      {head + "camera: { fx: 600, fy: 600, cx: 319.5, cy: 239.5, width: 640.5, height: 480 }\n" + tag, "whole number"},
+      {head + "camera: { fx: 600, fy: 600, cx: 319.5, cy: 239.5, width: 100000, height: 100000 }\n" + tag, "16384"},
+      {head + camera + "tags:\n  - { id: 0.7, side: 0.1 }\n", "whole number"},
+      {head + camera + "tags:\n  - { id: 1e12, side: 0.1 }\n", "whole number"},
+      {head + camera + "tags:\n  - { id: 1, side: .nan }\n", "finite"},
+      {head + camera + "tags:\n  - { id: 1, side: 0.1, pose: [0, 0, .nan, 0, 0, 0] }\n", "finite"},
+      {head + camera + "tags:\n  - { id: 1, side: 0.1, family: tag36h11 }\n  - { id: 2, side: 0.1, family: tag25h9 }\n",
+       "one tag family"},
+  };
+  int index = 0;
+  for (const auto& [text, words] : cases) {
+    const fs::path file = write(dir / ("case" + std::to_string(index++) + ".yaml"), text);
+    const std::string error = load_error(file);
+    EXPECT_NE(error.find(words), std::string::npos) << text << " -> '" << error << "'";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Scene, ACalibrationWithSkewOrAScaledCameraMatrixIsRefused) {
+  const fs::path dir = temp_dir();
+  const cv::Mat skewed = (cv::Mat_<double>(3, 3) << 700, 2, 400, 0, 700, 300, 0, 0, 1);
+  const cv::Mat scaled = (cv::Mat_<double>(3, 3) << 700, 0, 400, 0, 700, 300, 0, 0, 2);
+  for (const cv::Mat& K : {skewed, scaled}) {
+    {
+      cv::FileStorage fs((dir / "calib.yaml").string(), cv::FileStorage::WRITE);
+      fs << "image_width" << 800 << "image_height" << 600 << "camera_matrix" << K;
+    }
+    const fs::path scene_file = write(dir / "scene.yaml", "%YAML:1.0\n---\ncamera: { calibration: calib.yaml }\n"
+                                                          "tags:\n  - { id: 4, side: 0.05 }\n");
+    EXPECT_NE(load_error(scene_file).find("no skew"), std::string::npos) << load_error(scene_file);
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace esm

@@ -31,6 +31,12 @@ ImageFeatures VisionPipeline::process(const Frame& frame) {
     if (!converted.note.empty()) notes.push_back(converted.note);
   }
   if (problem.empty() && grey.empty()) problem = "empty image";
+  // AprilTag 3.3 crashes on 1x1 and 2x2 images and asserts below 32768 px a side.
+  if (problem.empty() && (grey.cols < kMinImageSide || grey.rows < kMinImageSide || grey.cols > kMaxImageSide ||
+                          grey.rows > kMaxImageSide)) {
+    problem = "image size " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) + " outside the " +
+              std::to_string(kMinImageSide) + ".." + std::to_string(kMaxImageSide) + " px the detector supports";
+  }
   if (!problem.empty()) {
     ImageFeatures out;
     out.utime = frame.utime;

@@ -9,6 +9,10 @@
 
 #include "esm/camera.hpp"
 
+namespace cv {
+class FileNode;
+}
+
 namespace esm {
 
 struct CameraCalibration {
@@ -20,6 +24,14 @@ struct CameraCalibration {
 
 // Throws std::invalid_argument naming the first bad field.
 void validate(const CameraCalibration& calibration);
+
+// Image sides a camera may have, px: AprilTag crashes below 3 and asserts at 32768.
+inline constexpr int kMinImageSide = 3;
+inline constexpr int kMaxImageSide = 16384;
+
+// A YAML node that holds an image side: a whole number in kMinImageSide..kMaxImageSide, never
+// truncated or rounded. Throws std::invalid_argument naming `what`.
+int read_image_side(const cv::FileNode& node, const std::string& what);
 
 // Reads an OpenCV calibration file (the calibration sample's camera_matrix, distortion_coefficients,
 // image_width, image_height). Throws std::runtime_error naming the file and the missing key.
