@@ -57,6 +57,7 @@ struct ProcessConfig {
   Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
   int min_points = 4, max_points = 64;
   int camera_id = 0;
+  std::int64_t controller_id = 0;  // 0: the start time in us
   double converged_px = 0.5;
   int converged_frames = 10;
   std::string features_channel{channel::kFeatures}, twist_channel{channel::kTwist};
@@ -90,6 +91,8 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("desired-pose", "desired T_world_camera: translation (m), rotation vector (rad)",
             std::span<double>(c.desired_pose.data(), 6), "TX,TY,TZ,RX,RY,RZ");
   flags.add("camera-id", "the camera followed: features of any other camera_id are refused", c.camera_id);
+  flags.add("controller-id", "the id stamped on every message, for drivers and monitors (0: the start time, us)",
+            c.controller_id);
   flags.add("min-points", "fewer matched points command zero", c.min_points);
   flags.add("max-points", "largest features message accepted", c.max_points);
   flags.add("converged-px", "px: the state is converged when every point is closer than this", c.converged_px);
@@ -111,6 +114,7 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   if (find_law<6>(c.law) == nullptr) throw std::invalid_argument("unknown --law '" + c.law + "'; one of: " + law_names());
   if (c.realtime && !(c.priority >= 1 && c.priority <= 99)) throw std::invalid_argument("--priority must be in 1..99");
   if (!(c.duration >= 0.0)) throw std::invalid_argument("--duration must be non-negative");
+  if (c.controller_id < 0) throw std::invalid_argument("--controller-id must be positive (or 0 for the start time)");
   return std::nullopt;
 }
 
@@ -168,7 +172,7 @@ int run(const ProcessConfig& pc) {
   validate(config);
   lcm::LCM lcm(pc.lcm_url);
   require_good(lcm, pc.lcm_url);
-  const std::int64_t controller_id = realtime_us();
+  const std::int64_t controller_id = pc.controller_id != 0 ? pc.controller_id : realtime_us();
   const controller_config_t config_msg = config_message(config, controller_id, controller_id);
   ControllerCore core(config);
 

@@ -45,6 +45,19 @@ def with_receive_buffer(url):
     return url + ("&" if "?" in url else "?") + f"recv_buf_size={IMAGE_RECEIVE_BUFFER}"
 
 
+def negatives_as_values(argv):
+    """['--start', '-0.1,0,...'] -> ['--start=-0.1,0,...']: argparse takes a value that starts with '-'
+    and is not a plain number for a flag, so a pose whose first number is negative would be refused."""
+    out = []
+    for arg in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and len(arg) > 1 and arg[0] == "-" and \
+                (arg[1].isdigit() or arg[1] == "."):
+            out[-1] = f"{out[-1]}={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def parse_args(argv):
     p = argparse.ArgumentParser(prog="tools/esm launch", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -67,7 +80,7 @@ def parse_args(argv):
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
                    help="build folder holding bin/esm-* (default ESM_BUILD_DIR or build/)")
     p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
-    args = p.parse_args(argv)
+    args = p.parse_args(negatives_as_values(argv))
     scenario = read_scenario(args.scenario)
     pick = lambda flag, key, default=None: flag if flag is not None else scenario.get(key, default)
     args.law = pick(args.law, "law", "pmj")
@@ -130,8 +143,10 @@ class Run:
         if a.camera_rate:
             vision += ["--rate", str(a.camera_rate)]
         self.start("vision", vision)
+        # One id for the controller and the monitor, so that the monitor follows this run's controller only.
+        controller_id = str(time.time_ns() // 1000)
         controller = [str(self.bin / "esm-controller"), "--lcm-url", url, "--scene", a.scene, "--law", a.law,
-                      "--gain", str(a.gain)]
+                      "--gain", str(a.gain), "--controller-id", controller_id]
         controller += ["--desired-file", a.desired_file] if a.desired_file else ["--desired-pose", a.desired]
         if a.controller_rate:
             controller += ["--rate", str(a.controller_rate)]
@@ -141,7 +156,7 @@ class Run:
             controller.append("--realtime")
         self.start("controller", controller)
         monitor = [str(self.bin / "esm-monitor"), "--lcm-url", url, "--desired-pose", a.desired,
-                   "--timeout", str(a.timeout)]
+                   "--timeout", str(a.timeout), "--controller-id", controller_id]
         if a.until_converged:
             monitor.append("--until-converged")
         mon = self.start("monitor", monitor)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <set>
 #include <string>
 
 #include <lcm/lcm-cpp.hpp>
@@ -32,12 +33,14 @@ struct MonitorConfig {
   double timeout = 30.0;
   bool until_converged = false;
   std::string summary;  // file to write the summary to, as well as stdout
+  std::int64_t controller_id = 0;  // the controller followed; 0: the first one heard
   std::string pose_channel{channel::kCameraPose}, status_channel{channel::kControllerStatus};
 };
 
 class Observer {
  public:
-  explicit Observer(const Eigen::Isometry3d& T_world_desired) : T_desired_world_(T_world_desired.inverse()) {}
+  Observer(const Eigen::Isometry3d& T_world_desired, std::int64_t controller_id)
+      : T_desired_world_(T_world_desired.inverse()), controller_id_(controller_id) {}
 
   void on_pose(const camera_pose_t& m) {
     const Eigen::Vector3d p(m.position[0], m.position[1], m.position[2]);
@@ -52,7 +55,17 @@ class Observer {
     last_pose_ = m;
   }
 
+  // Only the followed controller's status counts: another publisher saying "converged" must not end
+  // or summarise the run.
   void on_status(const controller_status_t& m) {
+    if (controller_id_ == 0) controller_id_ = m.controller_id;
+    if (m.controller_id != controller_id_) {
+      if (others_.insert(m.controller_id).second) {
+        std::cerr << "esm-monitor: warning: another controller (id " << m.controller_id
+                  << ") publishes status on this bus; ignored (following " << controller_id_ << ")\n";
+      }
+      return;
+    }
     if (!servoing_since_ && m.state == controller_status_t::STATE_SERVOING) servoing_since_ = m.utime;
     if (!converged_at_ && m.state == controller_status_t::STATE_CONVERGED) converged_at_ = m.utime;
     last_status_ = m;
@@ -79,7 +92,9 @@ class Observer {
       << "max_retreat_m: " << max_retreat_ << "\n"
       << "max_advance_m: " << max_advance_ << "\n"
       << "path_length_m: " << path_length_ << "\n"
-      << "poses: " << poses_ << "\n";
+      << "poses: " << poses_ << "\n"
+      << "controller_id: " << controller_id_ << "\n"
+      << "other_controllers: " << others_.size() << "\n";
     if (last_pose_) {
       const camera_pose_t& p = *last_pose_;
       s << "final_position_m: " << p.position[0] << " " << p.position[1] << " " << p.position[2] << "\n";
@@ -95,6 +110,8 @@ class Observer {
   std::optional<camera_pose_t> last_pose_;
   std::optional<controller_status_t> last_status_;
   std::optional<std::int64_t> servoing_since_, converged_at_;
+  std::int64_t controller_id_;
+  std::set<std::int64_t> others_;
 };
 
 }  // namespace
@@ -111,6 +128,7 @@ int main(int argc, char** argv) {
   flags.add("timeout", "seconds before giving up", c.timeout);
   flags.add_switch("until-converged", "exit as soon as the controller reports convergence", c.until_converged);
   flags.add("summary", "also write the summary to this file", c.summary);
+  flags.add("controller-id", "follow only this controller's status (0: the first one heard)", c.controller_id);
   flags.add("pose-channel", "", c.pose_channel);
   flags.add("status-channel", "", c.status_channel);
   if (auto code = flags.parse(argc, argv)) return *code;
@@ -123,7 +141,7 @@ int main(int argc, char** argv) {
     std::cerr << "esm-monitor: cannot open LCM at '" << c.lcm_url << "'\n";
     return 1;
   }
-  esm::Observer observer(esm::pose_from_vector(c.desired_pose));
+  esm::Observer observer(esm::pose_from_vector(c.desired_pose), c.controller_id);
   esm::Receiver<esm::camera_pose_t> poses(lcm, c.pose_channel, "esm-monitor",
                                           [&observer](const esm::camera_pose_t& m) { observer.on_pose(m); });
   esm::Receiver<esm::controller_status_t> statuses(lcm, c.status_channel, "esm-monitor",
