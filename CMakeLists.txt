@@ -10,6 +10,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ESM_WERROR "Treat compiler warnings as errors" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything the project builds (tools/esm test
+# --sanitize); leaks inside third-party libraries are suppressed by name in tools/sanitize/.
+option(ESM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# The libFuzzer targets of tests/fuzz (clang only; tools/esm fuzz): everything is instrumented for
+# coverage and built with ASan and UBSan.
+option(ESM_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(ESM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(ESM_SANITIZE ON)
+endif()
+if(ESM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings apply to our own targets only: third-party headers come in as SYSTEM includes.
 add_library(esm_warnings INTERFACE)
@@ -49,11 +63,14 @@ if(BUILD_TESTING)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+if(ESM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # What another CMake project gets from find_package(esmservo): the maths and the control laws
-# (esm::esm_math, esm::esm_control: servo_step and the registry of laws), which need Eigen only.
+# (esm::esm_math, esm::esm_controller: servo_step and the registry of laws), which need Eigen only.
 # The processes and tools install to bin/, the scenes to share/esmservo/.
-install(TARGETS esm_math esm_control esm_warnings EXPORT esmservoTargets
+install(TARGETS esm_math esm_controller esm_warnings EXPORT esmservoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT esmservoTargets NAMESPACE esm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/esmservo)
 include(CMakePackageConfigHelpers)

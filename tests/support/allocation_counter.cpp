@@ -10,6 +10,18 @@ std::atomic<long> allocations{0};
 void count() { allocations.fetch_add(1, std::memory_order_relaxed); }
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// ASan owns malloc, and a replacement that calls __libc_malloc faults before ASan's shadow memory
+// exists; its allocator reports every allocation (malloc and new alike) to a hook instead.
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+void on_malloc(const volatile void*, std::size_t) { count(); }
+void on_free(const volatile void*) {}
+const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+
+#else
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -38,6 +50,7 @@ void* aligned_alloc(std::size_t alignment, std::size_t size) {
   return __libc_memalign(alignment, size);
 }
 }
+#endif
 
 namespace esm::testing {
 

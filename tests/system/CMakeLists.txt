@@ -1,14 +1,8 @@
-# The running system. Unit tests (label unit) check the controller's loop logic, the simulator's
-# kinematics and the messages in-process, without the network; end-to-end tests (label system) start
-# the real processes over real LCM, each on its own multicast port.
-esm_add_test(test_system_units
-  SOURCES controller_core_test.cpp frame_intake_test.cpp messages_test.cpp camera_kinematics_test.cpp
-  LIBS esm_controller_loop esm_sim esm_common esm_messages Threads::Threads
-  LABELS unit)
-# Its own binary: it counts every allocation of the process.
-esm_add_test(test_controller_allocation
-  SOURCES controller_allocation_test.cpp
-  LIBS esm_controller_loop esm_common esm_messages esm_test_allocation_counter
+# The running system: end-to-end tests (label system) start the real processes over real LCM, each
+# on its own multicast port. The simulator's kinematics are tested in-process here too.
+esm_add_test(test_sim_kinematics
+  SOURCES camera_kinematics_test.cpp
+  LIBS esm_sim esm_messages
   LABELS unit)
 
 # End to end: the real processes over real LCM, each test on its own udpm port.

@@ -3,4 +3,4 @@
 find_package(benchmark REQUIRED)
 
 add_executable(esm-bench control_laws_bench.cpp)
-target_link_libraries(esm-bench PRIVATE esm_control benchmark::benchmark esm_warnings)
+target_link_libraries(esm-bench PRIVATE esm_controller benchmark::benchmark esm_warnings)

@@ -7,7 +7,7 @@ add_library(esm_experiment
   src/advance_retreat_study.cpp
   src/convergence_order.cpp)
 target_include_directories(esm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(esm_experiment PUBLIC esm_control esm_math PRIVATE esm_warnings)
+target_link_libraries(esm_experiment PUBLIC esm_controller esm_math PRIVATE esm_warnings)
 
 # esm-experiment, in build/tools/ where tools/esm looks for it.
 add_executable(esm-experiment

@@ -1,0 +1,6 @@
+# Tests of the libraries and binaries under tools/, one folder per tool.
+foreach(dir experiment domain)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
