@@ -17,7 +17,7 @@ Entities (what the panels of view.py show):
   world/arm/{links,joints,flange,flange_path}   the arm of JOINT_STATE, with a robot file (arm_model.py)
   plots/error_px/{max,rms}       CONTROLLER_STATUS pixel errors
   plots/twist/linear/{v_x,..}    TWIST, m/s, camera frame;  plots/twist/angular/{omega_x,..} rad/s
-  plots/controller/{state,deadline_misses,points_used}
+  plots/controller/{state,deadline_misses,points_used,frames_refused,packets_refused}
   plots/latency/image_to_twist_ms, split into image_to_features_ms and features_to_twist_ms (per image,
                                  its first twist); plots/latency/<field> (CONTROLLER_STATUS fields with
                                  'latency'); plots/latency/vision/<field> (a vision_status_t's numbers)
@@ -220,6 +220,9 @@ class RunRecorder:
         rr.log("plots/controller/state", rr.Scalars(m.state))
         rr.log("plots/controller/deadline_misses", rr.Scalars(m.deadline_misses))
         rr.log("plots/controller/points_used", rr.Scalars(m.points_used))
+        for counter in ("frames_refused", "packets_refused"):  # since the start; fields of newer controllers
+            if hasattr(m, counter):
+                rr.log(f"plots/controller/{counter}", rr.Scalars(getattr(m, counter)))
         for field in m.__slots__:
             if "latency" in field:
                 rr.log(f"plots/latency/{field}", rr.Scalars(getattr(m, field)))

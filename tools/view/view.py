@@ -73,7 +73,7 @@ def blueprint(rrb):
                 rrb.TimeSeriesView(origin="plots/twist/angular", name="Twist, angular (rad/s, camera frame)"),
                 rrb.Tabs(
                     rrb.StateTimelineView(origin="controller", name="Controller state"),
-                    rrb.TimeSeriesView(origin="plots/controller", name="State, deadline misses, points used"),
+                    rrb.TimeSeriesView(origin="plots/controller", name="State, deadline misses, points, refusals"),
                     rrb.TimeSeriesView(origin="plots/latency", name="Latency (s)"),
                     rrb.TimeSeriesView(origin="plots/arm", name="Arm joints (rad)"),
                     rrb.TextLogView(origin="log", name="Controller log")),
