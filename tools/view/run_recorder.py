@@ -14,7 +14,7 @@ Entities (what the panels of view.py show):
   world/camera/image/tracks      each corner's path in the image so far (at most 10 updates a second)
   world/camera_path              the camera's path so far (a line strip, at most 10 updates a second)
   world/desired_camera           the desired camera pose, fitted to the desired features' 3-D points
-  world/arm/{links,joints,flange,flange_path}   the arm of JOINT_STATE, with a robot file (arm_model.py)
+  world/arm/{links,flange,flange_path}   the arm of JOINT_STATE, with a robot file (arm_model.py)
   plots/error_px/{max,rms}       CONTROLLER_STATUS pixel errors
   plots/twist/linear/{v_x,..}    TWIST, m/s, camera frame;  plots/twist/angular/{omega_x,..} rad/s
   plots/controller/{state,deadline_misses,points_used,frames_refused,packets_refused}
@@ -267,7 +267,8 @@ class RunRecorder:
             return
         origins, T_world_flange = chain
         rr.log("world/arm/links", rr.LineStrips3D([origins], colors=[(90, 90, 90)], radii=[0.012]))
-        rr.log("world/arm/joints", rr.Points3D(origins, colors=[(40, 40, 40)], radii=[0.02]))
+        # No Points3D for the joints: Rerun 0.41 projects 3-D points near the camera into the camera view
+        # (seen: dots over the tag) and then draws the image at half opacity.
         rr.log("world/arm/flange", rr.Transform3D(translation=T_world_flange[:3, 3],
                                                   quaternion=quaternion_xyzw(T_world_flange[:3, :3])))
         if not self.flange_axes_logged:
