@@ -89,7 +89,12 @@ class WebViewer:
             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=die_with_parent)
         self.inner = f"http://127.0.0.1:{inner}"
         self._wait_for(self.inner, timeout=20)
-        self.gate = ThreadingHTTPServer(("127.0.0.1", web_port), self._handler())
+        try:
+            self.gate = ThreadingHTTPServer(("127.0.0.1", web_port), self._handler())
+        except OSError as e:
+            self.server.terminate()
+            raise SystemExit(f"view: cannot serve the web viewer on 127.0.0.1:{web_port} ({e.strerror}); pick "
+                             "another port with --web-port (0: any free port)")
         self.gate.daemon_threads = True
         self.thread = threading.Thread(target=self.gate.serve_forever, daemon=True)
         self.thread.start()
@@ -103,7 +108,9 @@ class WebViewer:
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             if self.server.poll() is not None:
-                raise SystemExit(f"view: rerun --serve-web exited with code {self.server.returncode}")
+                raise SystemExit(f"view: rerun --serve-web exited with code {self.server.returncode} "
+                                 f"(is its port {self.grpc_url.split(':')[-1].split('/')[0]} taken? pick another "
+                                 "with --grpc-port)")
             try:
                 urllib.request.urlopen(url, timeout=1).close()
                 return
