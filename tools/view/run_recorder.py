@@ -186,7 +186,9 @@ class RunRecorder:
         images_flow = self.last_image_us is not None and log_us - self.last_image_us < IMAGE_TIMEOUT_US
         if self.renderer is not None and not (self.render_only_without_images and images_flow):
             pose = self.poses.get(m.utime) or self._latest_pose_before(m.utime)
-            if pose is not None:
+            if pose is None:
+                self.skipped["FEATURES without an earlier CAMERA_POSE to render its image from"] += 1
+            else:
                 self._log_image(self.renderer.render(*pose))
 
     def _latest_pose_before(self, utime):
