@@ -1,7 +1,9 @@
 """Shared pieces of the viewer tests: their arguments, the project's Python packages on sys.path, the
 system harness of tests/system, and the demo log that viewer.demo_log records once."""
 import argparse
+import re
 import sys
+from collections import Counter
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -56,3 +58,15 @@ def check_analytics_off(build):
           f"rerun analytics config: enabled {config['analytics_enabled']}, from {config['config_file_path']}")
     queued = sorted(rerun_env.event_queue(build).glob("*.json"))
     check(not queued, f"no analytics event is queued in {rerun_env.event_queue(build)} ({len(queued)})")
+
+
+CHUNK = re.compile(r"with (\d+) rows .* - (/\S+) - data columns: \[(.*)\]")
+
+
+def rows_by_entity(text):
+    """(entity, archetype) -> rows, over every chunk that `rerun rrd print` lists."""
+    rows = Counter()
+    for n, entity, columns in CHUNK.findall(text):
+        for archetype in {c.split(":")[0] for c in columns.split()}:
+            rows[(entity, archetype)] += int(n)
+    return rows

@@ -9,8 +9,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from viewer_test_support import ROOT, check, rerun_environment, run, system_harness  # noqa: E402
-from rrd_test import rows_by_entity  # noqa: E402
+from viewer_test_support import ROOT, check, rerun_environment, rows_by_entity, run, system_harness  # noqa: E402
 
 
 def test(a):

@@ -3,17 +3,13 @@
 verify` accepts it, and `rerun rrd print` shows the image, corner, pose and time-series entities with
 one sample per message of their channel, on the log's own receive times. The same log without its
 images gives one re-rendered image per FEATURES message."""
-import re
 import subprocess
 import sys
 from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from viewer_test_support import ROOT, check, check_analytics_off, rerun_environment, run  # noqa: E402
-
-CHUNK = re.compile(r"with (\d+) rows .* - (/\S+) - data columns: \[(.*)\]")
-
+from viewer_test_support import ROOT, check, check_analytics_off, rerun_environment, rows_by_entity, run  # noqa: E402
 
 def view(a, log, rrd):
     subprocess.run([sys.executable, str(ROOT / "tools" / "view" / "view.py"), str(log), "--save", str(rrd),
@@ -24,15 +20,6 @@ def rrd(a, *args):
     out = subprocess.run([str(a.build / "venv" / "bin" / "rerun"), "rrd", *args], env=rerun_environment(a.build),
                          capture_output=True, text=True, timeout=60)
     return out.returncode, out.stdout + out.stderr
-
-
-def rows_by_entity(text):
-    """(entity, archetype) -> rows, over every chunk that `rerun rrd print` lists."""
-    rows = Counter()
-    for n, entity, columns in CHUNK.findall(text):
-        for archetype in {c.split(":")[0] for c in columns.split()}:
-            rows[(entity, archetype)] += int(n)
-    return rows
 
 
 def table(text, entity):
