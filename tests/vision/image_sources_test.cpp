@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <utility>
+
 #include <fstream>
 #include <stdexcept>
 
@@ -104,11 +107,27 @@ TEST(ImageSources, RenderedSourceRendersEachPoseInOrderAndReportsRenderFailures)
   EXPECT_FALSE(source.next());
 }
 
+TEST(ImageSources, ALiveRenderedSourceWaitsForANewPoseAndStampsTheFrameWithIt) {
+  const Scene scene = test::default_scene();
+  std::optional<RenderedSource::StampedPose> pending;
+  RenderedSource source([&](const Eigen::Isometry3d& T) { return test::render(scene, T); },
+                        [&pending] { return std::exchange(pending, std::nullopt); });
+  EXPECT_TRUE(source.live());
+  EXPECT_FALSE(source.next());
+  pending = RenderedSource::StampedPose{test::facing_camera(0.7), 123456};
+  const std::optional<Frame> frame = source.next();
+  ASSERT_TRUE(frame);
+  EXPECT_EQ(frame->utime, 123456);
+  EXPECT_FALSE(frame->grey.empty());
+  EXPECT_FALSE(source.next());  // the same pose is not rendered twice
+}
+
 TEST(ImageSources, PushedSourceKeepsTheLatestFramesAndCountsTheDropped) {
   PushedFrameSource source(2);
   std::vector<std::uint8_t> bytes(6 * 4);
   for (std::int64_t t = 1; t <= 3; ++t) source.push({t, 6, 4, 6, PixelFormat::grey8, bytes, "frame"});
   EXPECT_EQ(source.dropped(), 1u);
+  EXPECT_TRUE(source.live());
   EXPECT_EQ(source.next()->utime, 2);
   EXPECT_EQ(source.next()->utime, 3);
   EXPECT_FALSE(source.next());

@@ -7,7 +7,9 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
@@ -21,6 +23,8 @@
 #include "esm/image_files_source.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/process_main.hpp"
+#include "esm/rendered_source.hpp"
 #include "esm/pushed_frame_source.hpp"
 #include "esm/rate_limited_log.hpp"
 #include "esm/receiver.hpp"
@@ -50,7 +54,8 @@ struct VisionConfig {
 std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   FlagParser flags("esm-vision",
                    "Camera process: frames -> AprilTag corners -> FEATURES. In render mode it draws the scene\n"
-                   "at the latest CAMERA_POSE at --rate and stamps the image with the pose's utime.");
+                   "at the latest CAMERA_POSE at --rate (with --rate 0, on each new pose's arrival) and stamps\n"
+                   "the image with the pose's utime.");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL); image receivers get recv_buf_size added", c.lcm_url);
   flags.add("source", "render, lcm (IMAGE messages), files, video or camera", c.source);
   flags.add("scene", "scene file: the camera's calibration and the tags' sizes (and what to render)", c.scene);
@@ -69,36 +74,22 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   flags.add_switch("distort", "render: apply the scene camera's lens distortion", c.render.distort);
   flags.add_switch("quiet", "do not report frames without features", c.quiet);
   if (auto code = flags.parse(argc, argv)) return code;
-  std::optional<std::string> problem;
   const std::vector<std::string> sources = {"render", "lcm", "files", "video", "camera"};
   if (std::find(sources.begin(), sources.end(), c.source) == sources.end()) {
-    problem = "unknown --source '" + c.source + "': render, lcm, files, video or camera";
-  } else if (!(c.rate >= 0.0 && c.rate <= 1000.0)) {
-    problem = "--rate must be in [0, 1000]";
-  } else if (c.source == "render" && !(c.rate > 0.0)) {
-    problem = "--source render needs a positive --rate";
-  } else if ((c.source == "files" || c.source == "video" || c.source == "camera") && c.input.empty()) {
-    problem = "--source " + c.source + " needs --input";
-  } else if (!(c.duration >= 0.0)) {
-    problem = "--duration must be non-negative";
+    throw std::invalid_argument("unknown --source '" + c.source + "': render, lcm, files, video or camera");
   }
-  if (!problem) {
-    try {
-      validate(c.render);
-    } catch (const std::exception& e) {
-      problem = e.what();
-    }
+  if (!(c.rate >= 0.0 && c.rate <= 1000.0)) throw std::invalid_argument("--rate must be in [0, 1000]");
+  if ((c.source == "files" || c.source == "video" || c.source == "camera") && c.input.empty()) {
+    throw std::invalid_argument("--source " + c.source + " needs --input");
   }
-  if (problem) {
-    std::cerr << "esm-vision: " << *problem << "\n";
-    return 2;
-  }
+  if (!(c.duration >= 0.0)) throw std::invalid_argument("--duration must be non-negative");
+  validate(c.render);
   return std::nullopt;
 }
 
+// The newest valid CAMERA_POSE, handed out once: a live RenderedSource renders each new pose.
 struct LatestPose {
-  std::optional<Eigen::Isometry3d> T_world_camera;
-  std::int64_t utime = 0;
+  std::optional<RenderedSource::StampedPose> fresh;
   long refused = 0;
   RateLimitedLog log{"esm-vision"};
   void on_pose(const camera_pose_t& m) {
@@ -108,8 +99,34 @@ struct LatestPose {
       log.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", monotonic_ns());
       return;
     }
-    T_world_camera = *T;
-    utime = m.utime;
+    fresh = RenderedSource::StampedPose{*T, m.utime};
+  }
+  std::optional<RenderedSource::StampedPose> take() { return std::exchange(fresh, std::nullopt); }
+};
+
+// Each IMAGE becomes a pushed frame that keeps its seq, so that replaying a log reproduces its features.
+struct ImageInput {
+  PushedFrameSource& source;
+  long refused = 0;
+  RateLimitedLog log{"esm-vision"};
+  void on_image(const image_t& m) {
+    if (const std::string problem = image_problem(m); !problem.empty()) {
+      ++refused;
+      log.report("refusing image " + std::to_string(m.seq) + ": " + problem, monotonic_ns());
+      return;
+    }
+    RawFrame raw;
+    raw.utime = m.utime;
+    raw.seq = m.seq;
+    raw.width = m.width;
+    raw.height = m.height;
+    raw.stride = m.stride;
+    raw.name = "IMAGE #" + std::to_string(m.seq);
+    raw.format = m.pixel_format == image_t::PIXEL_FORMAT_GRAY8  ? PixelFormat::grey8
+                 : m.pixel_format == image_t::PIXEL_FORMAT_RGB8 ? PixelFormat::rgb8
+                                                                : PixelFormat::bgr8;  // image_problem refused others
+    raw.data = std::span<const std::uint8_t>(m.data.data(), m.data.size());
+    source.push(raw);
   }
 };
 
@@ -117,7 +134,6 @@ class FeatureOutput {
  public:
   FeatureOutput(lcm::LCM& lcm, const VisionConfig& c) : lcm_(lcm), c_(c) {}
 
-  // Processes one frame; seq is the image's number (kept from IMAGE messages, so a replay reproduces it).
   void process(VisionPipeline& pipeline, const Frame& frame, std::int64_t seq) {
     const ImageFeatures f = pipeline.process(frame);
     if (c_.publish_images && !frame.grey.empty()) {
@@ -147,142 +163,107 @@ class FeatureOutput {
   bool last_empty_ = false;
 };
 
-// Each IMAGE is processed as it arrives, keeping its seq, so that replaying a log reproduces its features.
-struct ImageInput {
-  VisionPipeline& pipeline;
-  FeatureOutput& out;
-  long refused = 0;
-  RateLimitedLog log{"esm-vision"};
-  void on_image(const image_t& msg) {
-    const image_t* m = &msg;
-    if (const std::string problem = image_problem(msg); !problem.empty()) {
-      ++refused;
-      log.report("refusing image " + std::to_string(msg.seq) + ": " + problem, monotonic_ns());
-      return;
-    }
-    RawFrame raw;
-    raw.utime = m->utime;
-    raw.width = m->width;
-    raw.height = m->height;
-    raw.stride = m->stride;
-    raw.name = "IMAGE #" + std::to_string(m->seq);
-    switch (m->pixel_format) {
-      case image_t::PIXEL_FORMAT_GRAY8: raw.format = PixelFormat::grey8; break;
-      case image_t::PIXEL_FORMAT_RGB8: raw.format = PixelFormat::rgb8; break;
-      case image_t::PIXEL_FORMAT_BGR8: raw.format = PixelFormat::bgr8; break;
-      default: return;  // image_problem refused every other format
-    }
-    raw.data = std::span<const std::uint8_t>(m->data.data(), m->data.size());
-    out.process(pipeline, frame_from_buffer(raw), m->seq);
-  }
-};
-
 bool out_of_time(const VisionConfig& c, std::int64_t start_ns) {
   return stop_requested() || (c.duration > 0.0 && static_cast<double>(monotonic_ns() - start_ns) * 1e-9 >= c.duration);
 }
 
-int run_render(const VisionConfig& c, const Scene& scene, lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
-  Renderer renderer(c.render);
-  LatestPose pose;
-  Receiver<camera_pose_t> poses(lcm, c.pose_channel, "esm-vision", [&pose](const camera_pose_t& m) { pose.on_pose(m); });
+// The one loop of every source. At a fixed --rate it waits for each camera period, handles what
+// LCM has, and takes a frame; with --rate 0, or for images over LCM, it takes a frame as soon as one
+// is there (a live source's frames arrive with LCM's messages).
+int run_loop(const VisionConfig& c, ImageSource& source, lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
   const std::int64_t start_ns = monotonic_ns();
-  PeriodicSchedule schedule(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
-  std::int64_t rendered_utime = -1, seq = 0, waiting_reported = 0;
+  std::optional<PeriodicSchedule> schedule;
+  if (c.rate > 0.0 && c.source != "lcm") schedule.emplace(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
+  std::int64_t seq = 0, readable = 0, waits = 0;
   while (!out_of_time(c, start_ns)) {
-    schedule.wait();
-    while (lcm.handleTimeout(0) > 0) {
+    if (schedule) schedule->wait();
+    if (source.live()) {
+      if (schedule) {
+        while (lcm.handleTimeout(0) > 0) {
+        }
+      } else {
+        lcm.handleTimeout(100);
+      }
     }
-    // A camera on a robot that does not report its pose produces no image we could stamp.
-    if (!pose.T_world_camera || pose.utime == rendered_utime) {
-      if (!pose.T_world_camera && monotonic_ns() - start_ns > (waiting_reported + 1) * 2'000'000'000LL) {
-        ++waiting_reported;
+    std::optional<Frame> frame = source.next();
+    if (!frame) {
+      if (!source.live()) break;
+      // A camera on a robot that does not report its pose produces no image we could stamp.
+      if (c.source == "render" && out.frames() == 0 && monotonic_ns() - start_ns > (waits + 1) * 2'000'000'000LL) {
+        ++waits;
         std::cerr << "esm-vision: waiting for " << c.pose_channel << "\n";
       }
       continue;
     }
-    rendered_utime = pose.utime;
-    Frame frame = make_frame(renderer.render(scene, *pose.T_world_camera), pose.utime, "render #" + std::to_string(seq));
-    out.process(pipeline, frame, seq++);
-  }
-  std::cerr << "esm-vision: " << out.frames() << " frames rendered, " << out.empty() << " without features, "
-            << schedule.missed() << " camera periods missed\n";
-  return 0;
-}
-
-int run_lcm_images(const VisionConfig& c, lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
-  ImageInput input{pipeline, out};
-  Receiver<image_t> images(lcm, c.image_channel, "esm-vision", [&input](const image_t& m) { input.on_image(m); });
-  const std::int64_t start_ns = monotonic_ns();
-  while (!out_of_time(c, start_ns)) lcm.handleTimeout(100);
-  std::cerr << "esm-vision: " << out.frames() << " images processed, " << input.refused << " refused\n";
-  return 0;
-}
-
-int run_source(const VisionConfig& c, ImageSource& source, VisionPipeline& pipeline, FeatureOutput& out) {
-  const std::int64_t start_ns = monotonic_ns();
-  std::optional<PeriodicSchedule> schedule;
-  if (c.rate > 0.0) schedule.emplace(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
-  std::int64_t seq = 0, readable = 0;
-  while (!out_of_time(c, start_ns)) {
-    if (schedule) schedule->wait();
-    std::optional<Frame> frame = source.next();
-    if (!frame) break;
     if (frame->utime == 0) frame->utime = realtime_us();
     readable += frame->grey.empty() ? 0 : 1;
-    out.process(pipeline, *frame, seq++);
+    out.process(pipeline, *frame, frame->seq >= 0 ? frame->seq : seq);
+    ++seq;
   }
-  std::cerr << "esm-vision: " << out.frames() << " frames processed, " << out.empty() << " without features\n";
-  if (readable == 0) {
+  std::cerr << "esm-vision: " << out.frames() << " frames processed, " << out.empty() << " without features"
+            << (schedule ? ", " + std::to_string(schedule->missed()) + " camera periods missed" : std::string()) << "\n";
+  if (readable == 0 && !source.live()) {
     std::cerr << "esm-vision: no image could be read from " << c.source << " '" << c.input << "'\n";
     return 1;
   }
   return 0;
 }
 
-int run(const VisionConfig& c) {
-  try {
-    const Scene scene = load_scene(c.scene);
-    AprilTagOptions options;
-    options.family = scene.tags.front().family;
-    options.quad_decimate = static_cast<float>(c.quad_decimate);
-    VisionPipeline pipeline(scene, options);
-    const std::string url = c.source == "lcm" ? with_receive_buffer(c.lcm_url, kImageReceiveBuffer) : c.lcm_url;
-    lcm::LCM lcm(url);
-    if (!lcm.good()) {
-      std::cerr << "esm-vision: cannot open LCM at '" << url << "'\n";
-      return 1;
-    }
-    install_stop_handlers();
-    FeatureOutput out(lcm, c);
-    std::cerr << "esm-vision: source " << c.source << ", features on " << c.features_channel
-              << (c.publish_images ? ", images on " + c.image_channel : std::string()) << "\n";
-    if (c.source == "render") return run_render(c, scene, lcm, pipeline, out);
-    if (c.source == "lcm") return run_lcm_images(c, lcm, pipeline, out);
-    std::unique_ptr<ImageSource> source;
-    if (c.source == "files") source = std::make_unique<ImageFilesSource>(std::vector<std::string>{c.input});
-    if (c.source == "video") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::video_file(c.input));
-    if (c.source == "camera") {
-      int index = -1;
-      const auto [end, ec] = std::from_chars(c.input.data(), c.input.data() + c.input.size(), index);
-      if (ec != std::errc() || end != c.input.data() + c.input.size() || index < 0) {
-        std::cerr << "esm-vision: --input for --source camera must be a device index (0, 1, ...), not '" << c.input
-                  << "'\n";
-        return 2;
-      }
-      source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::camera(index));
-    }
-    return run_source(c, *source, pipeline, out);
-  } catch (const std::exception& e) {
-    std::cerr << "esm-vision: " << e.what() << "\n";
-    return 1;
+int camera_index(const std::string& input) {
+  int index = -1;
+  const auto [end, ec] = std::from_chars(input.data(), input.data() + input.size(), index);
+  if (ec != std::errc() || end != input.data() + input.size() || index < 0) {
+    throw std::invalid_argument("--input for --source camera must be a device index (0, 1, ...), not '" + input + "'");
   }
+  return index;
+}
+
+// Where the process is assembled: the source of frames, and the subscriptions that feed a live one.
+int run(const VisionConfig& c) {
+  const Scene scene = load_scene(c.scene);
+  AprilTagOptions options;
+  options.family = scene.tags.front().family;
+  options.quad_decimate = static_cast<float>(c.quad_decimate);
+  VisionPipeline pipeline(scene, options);
+  const std::string url = c.source == "lcm" ? with_receive_buffer(c.lcm_url, kImageReceiveBuffer) : c.lcm_url;
+  lcm::LCM lcm(url);
+  require_good(lcm, url);
+  install_stop_handlers();
+  FeatureOutput out(lcm, c);
+  std::cerr << "esm-vision: source " << c.source << ", features on " << c.features_channel
+            << (c.publish_images ? ", images on " + c.image_channel : std::string()) << "\n";
+
+  if (c.source == "render") {
+    Renderer renderer(c.render);
+    LatestPose pose;
+    Receiver<camera_pose_t> poses(lcm, c.pose_channel, "esm-vision", [&pose](const camera_pose_t& m) { pose.on_pose(m); });
+    RenderedSource source([&](const Eigen::Isometry3d& T) { return renderer.render(scene, T); },
+                          [&pose] { return pose.take(); });
+    return run_loop(c, source, lcm, pipeline, out);
+  }
+  if (c.source == "lcm") {
+    PushedFrameSource source(1);
+    ImageInput input{source};
+    Receiver<image_t> images(lcm, c.image_channel, "esm-vision", [&input](const image_t& m) { input.on_image(m); });
+    const int code = run_loop(c, source, lcm, pipeline, out);
+    std::cerr << "esm-vision: " << input.refused << " images refused, " << images.refused() << " undecodable, "
+              << source.dropped() << " dropped\n";
+    return code;
+  }
+  std::unique_ptr<ImageSource> source;
+  if (c.source == "files") source = std::make_unique<ImageFilesSource>(std::vector<std::string>{c.input});
+  if (c.source == "video") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::video_file(c.input));
+  if (c.source == "camera") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::camera(camera_index(c.input)));
+  return run_loop(c, *source, lcm, pipeline, out);
 }
 
 }  // namespace
 }  // namespace esm
 
 int main(int argc, char** argv) {
-  esm::VisionConfig config;
-  if (auto code = esm::parse(argc, argv, config)) return *code;
-  return esm::run(config);
+  return esm::run_main("esm-vision", [&] {
+    esm::VisionConfig config;
+    if (auto code = esm::parse(argc, argv, config)) return *code;
+    return esm::run(config);
+  });
 }

@@ -61,7 +61,9 @@ void PushedFrameSource::push(const RawFrame& raw) {
     queue_.pop_front();
     ++dropped_;
   }
-  queue_.push_back(frame_from_buffer(raw));
+  Frame frame = frame_from_buffer(raw);
+  frame.seq = raw.seq;
+  queue_.push_back(std::move(frame));
 }
 
 std::optional<Frame> PushedFrameSource::next() {

@@ -5,25 +5,27 @@
 
 namespace esm {
 
-RenderedSource::RenderedSource(RenderFunction render, PoseFunction next_pose, std::int64_t period_us)
-    : render_(std::move(render)), next_pose_(std::move(next_pose)), period_us_(period_us) {}
+RenderedSource::RenderedSource(RenderFunction render, PoseFunction next_pose)
+    : render_(std::move(render)), next_pose_(std::move(next_pose)) {}
 
 RenderedSource::RenderedSource(RenderFunction render, std::vector<Eigen::Isometry3d> poses, std::int64_t period_us)
-    : RenderedSource(std::move(render), PoseFunction{}, period_us) {
+    : RenderedSource(std::move(render), PoseFunction{}) {
+  live_ = false;
   auto shared = std::make_shared<std::vector<Eigen::Isometry3d>>(std::move(poses));
-  next_pose_ = [shared, i = std::size_t{0}]() mutable -> std::optional<Eigen::Isometry3d> {
+  next_pose_ = [shared, period_us, i = std::size_t{0}]() mutable -> std::optional<StampedPose> {
     if (i >= shared->size()) return std::nullopt;
-    return (*shared)[i++];
+    const auto utime = static_cast<std::int64_t>(i) * period_us;
+    return StampedPose{(*shared)[i++], utime};
   };
 }
 
 std::optional<Frame> RenderedSource::next() {
-  const std::optional<Eigen::Isometry3d> pose = next_pose_();
+  const std::optional<StampedPose> pose = next_pose_();
   if (!pose) return std::nullopt;
-  const std::int64_t utime = index_ * period_us_;
+  const std::int64_t utime = pose->utime;
   const std::string name = "render #" + std::to_string(index_++);
   try {
-    return make_frame(render_(*pose), utime, name);
+    return make_frame(render_(pose->T_world_camera), utime, name);
   } catch (const std::exception& e) {
     return failed_frame(utime, name, std::string("render failed: ") + e.what());
   }

@@ -23,6 +23,7 @@ struct RawFrame {
   PixelFormat format = PixelFormat::grey8;
   std::span<const std::uint8_t> data;  // at least stride * height bytes, not kept after the call
   std::string name;
+  std::int64_t seq = -1;  // the sender's frame number, kept on the frame
 };
 
 // A frame owning a grey copy of the bytes; a frame with a problem when sizes and bytes disagree.
@@ -35,6 +36,7 @@ class PushedFrameSource : public ImageSource {
   explicit PushedFrameSource(std::size_t capacity = 1);
   void push(const RawFrame& raw);
   std::optional<Frame> next() override;
+  bool live() const override { return true; }
   std::size_t dropped() const { return dropped_; }
 
  private:
