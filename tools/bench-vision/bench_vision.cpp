@@ -5,7 +5,6 @@
 #include <benchmark/benchmark.h>
 
 #include <apriltag/apriltag.h>
-#include <apriltag/tag36h11.h>
 
 #include <memory>
 #include <vector>
@@ -62,21 +61,13 @@ void BM_Render(benchmark::State& state) {
 }
 
 void BM_RawDetect(benchmark::State& state) {
-  const esm::AprilTagOptions o = options(state);
-  std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> family(tag36h11_create(), tag36h11_destroy);
-  std::unique_ptr<apriltag_detector_t, void (*)(apriltag_detector_t*)> detector(apriltag_detector_create(),
-                                                                                apriltag_detector_destroy);
-  apriltag_detector_add_family_bits(detector.get(), family.get(), o.max_hamming);
-  detector->quad_decimate = o.quad_decimate;
-  detector->quad_sigma = o.quad_sigma;
-  detector->refine_edges = o.refine_edges;
-  detector->decode_sharpening = o.decode_sharpening;
-  detector->nthreads = o.nthreads;
+  esm::AprilTagDetector wrapper(options(state));
+  apriltag_detector_t* detector = wrapper.native_handle();
   std::size_t i = 0;
   for (auto _ : state) {
     const cv::Mat& f = frames()[i++ % frames().size()];
     image_u8_t image{f.cols, f.rows, static_cast<std::int32_t>(f.step[0]), f.data};
-    zarray_t* found = apriltag_detector_detect(detector.get(), &image);
+    zarray_t* found = apriltag_detector_detect(detector, &image);
     benchmark::DoNotOptimize(found);
     apriltag_detections_destroy(found);
   }

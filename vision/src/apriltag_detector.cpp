@@ -51,6 +51,8 @@ AprilTagDetector& AprilTagDetector::operator=(AprilTagDetector&&) noexcept = def
 
 const AprilTagOptions& AprilTagDetector::options() const { return impl_->options; }
 
+apriltag_detector* AprilTagDetector::native_handle() { return impl_->detector.get(); }
+
 std::vector<TagDetection> AprilTagDetector::detect(const cv::Mat& grey) {
   if (grey.type() != CV_8UC1) throw std::invalid_argument("apriltag: the image must be 8-bit grey (CV_8UC1)");
   if (grey.empty()) return {};

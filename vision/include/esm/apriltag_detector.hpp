@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+struct apriltag_detector;
+
 namespace esm {
 
 // AprilTag's own knobs, plus the two thresholds that reject weak decodes.
@@ -52,6 +54,10 @@ class AprilTagDetector {
   std::vector<TagDetection> detect(const cv::Mat& grey);
 
   const AprilTagOptions& options() const;
+
+  // AprilTag's own detector, configured from the options: the baseline the benchmarks measure this
+  // wrapper against.
+  apriltag_detector* native_handle();
 
  private:
   struct Impl;
