@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <random>
 
 namespace esm {
@@ -55,6 +57,22 @@ TEST(Se3, IntegrationMovesAlongTheCurrentOpticalAxis) {
   const Eigen::Vector3d expected = T.translation() + T.rotation().col(2) * 1.0;
   EXPECT_LT((moved.translation() - expected).norm(), 1e-12);
   EXPECT_NEAR(expected.x(), 2.0, 1e-12);  // the optical axis was turned to world +x
+}
+
+// Against an independent reference, Eigen's matrix exponential of the 4x4 twist, with rotation and
+// translation together: a first-order integrator (T + T * hat * dt) fails this by about |xi dt|^2 / 2.
+TEST(Se3, IntegrationIsTheMatrixExponentialOfTheTwistInTheCurrentFrame) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Isometry3d T = exp_se3(random_twist(rng, 1.0));
+    const Twist xi = random_twist(rng, 0.8);
+    const double dt = 0.3;
+    Eigen::Matrix4d hat = Eigen::Matrix4d::Zero();
+    hat.topLeftCorner<3, 3>() = skew(xi.tail<3>());
+    hat.topRightCorner<3, 1>() = xi.head<3>();
+    const Eigen::Matrix4d expected = T.matrix() * (hat * dt).exp();
+    EXPECT_LT((integrate_twist(T, xi, dt).matrix() - expected).norm(), 1e-12) << "trial " << trial;
+  }
 }
 
 TEST(Se3, AdjointConjugatesTwists) {

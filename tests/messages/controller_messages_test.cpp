@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "controller_fixture.hpp"
 #include "esm/controller_messages.hpp"
 #include "esm/features_message.hpp"
 #include "esm/lcm_url.hpp"
+#include "esm/safe_decode.hpp"
 
 namespace esm {
 namespace {
@@ -96,6 +98,81 @@ TEST(ControllerConfigMessage, CarriesEverythingTheTwistsDependOn) {
   controller_config_t unknown = m;
   unknown.law = "no-such-law";
   EXPECT_THROW(config_from_message(unknown), std::invalid_argument);
+}
+
+// Every field, for random configurations: a field the codec forgot (damping, say) comes back as its
+// default and fails here, whichever value the default happens to have.
+TEST(ControllerConfigMessage, EveryFieldOfRandomConfigurationsRoundTrips) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0.01, 1.0);
+  const auto& laws = esm::laws<6>();
+  for (int trial = 0; trial < 200; ++trial) {
+    ControllerConfig c = testing::config_for(testing::two_tag_scene());
+    c.servo.law = &laws[static_cast<std::size_t>(trial) % laws.size()];
+    c.servo.gain = {unit(rng), trial % 2 == 0, 1.0 + unit(rng), unit(rng), 10.0 * unit(rng)};
+    if (trial % 3 == 0) {
+      c.servo.saturation.reset();
+    } else {
+      c.servo.saturation = Saturation{unit(rng), unit(rng)};
+    }
+    c.servo.options = {1e-7 * (1.0 + unit(rng)), unit(rng), trial % 2 ? DampingMatrix::levenberg : DampingMatrix::marquardt,
+                       trial % 4 < 2 ? QuasiNewtonStart::identity : QuasiNewtonStart::gauss_newton};
+    c.servo.period = unit(rng);
+    c.min_points = 4 + trial % 4;
+    c.max_points = 64 + trial % 100;
+    c.stale_after = unit(rng);
+    c.converged_px = unit(rng);
+    c.converged_frames = 1 + trial % 20;
+    c.fx = 100.0 + 1000.0 * unit(rng);
+    c.fy = 100.0 + 1000.0 * unit(rng);
+    for (FeaturePoint& p : c.desired) {
+      p.u += unit(rng);
+      p.v -= unit(rng);
+      p.x += 0.01 * unit(rng);
+      p.y -= 0.01 * unit(rng);
+      p.z += unit(rng);
+    }
+    const controller_config_t m = config_message(c, 1000 + trial, 2000 + trial);
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+    ASSERT_EQ(m.encode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
+    controller_config_t decoded;
+    ASSERT_EQ(safe_decode(bytes, decoded), DecodeStatus::ok);
+    EXPECT_EQ(decoded.controller_id, 1000 + trial);
+    EXPECT_EQ(decoded.utime, 2000 + trial);
+    const ControllerConfig b = config_from_message(decoded);
+    EXPECT_EQ(b.servo.law, c.servo.law);
+    EXPECT_EQ(b.servo.gain.constant, c.servo.gain.constant);
+    EXPECT_EQ(b.servo.gain.adaptive, c.servo.gain.adaptive);
+    EXPECT_EQ(b.servo.gain.at_zero, c.servo.gain.at_zero);
+    EXPECT_EQ(b.servo.gain.at_infinity, c.servo.gain.at_infinity);
+    EXPECT_EQ(b.servo.gain.slope_at_zero, c.servo.gain.slope_at_zero);
+    ASSERT_EQ(b.servo.saturation.has_value(), c.servo.saturation.has_value());
+    if (c.servo.saturation) {
+      EXPECT_EQ(b.servo.saturation->max_linear, c.servo.saturation->max_linear);
+      EXPECT_EQ(b.servo.saturation->max_angular, c.servo.saturation->max_angular);
+    }
+    EXPECT_EQ(b.servo.options.pinv_threshold, c.servo.options.pinv_threshold);
+    EXPECT_EQ(b.servo.options.damping, c.servo.options.damping);
+    EXPECT_EQ(b.servo.options.damping_matrix, c.servo.options.damping_matrix);
+    EXPECT_EQ(b.servo.options.quasi_newton_start, c.servo.options.quasi_newton_start);
+    EXPECT_EQ(b.servo.period, c.servo.period);
+    EXPECT_EQ(b.min_points, c.min_points);
+    EXPECT_EQ(b.max_points, c.max_points);
+    EXPECT_EQ(b.stale_after, c.stale_after);
+    EXPECT_EQ(b.converged_px, c.converged_px);
+    EXPECT_EQ(b.converged_frames, c.converged_frames);
+    EXPECT_EQ(b.fx, c.fx);
+    EXPECT_EQ(b.fy, c.fy);
+    ASSERT_EQ(b.desired.size(), c.desired.size());
+    for (std::size_t i = 0; i < c.desired.size(); ++i) {
+      EXPECT_EQ(b.desired[i].key, c.desired[i].key);
+      EXPECT_EQ(b.desired[i].u, c.desired[i].u);
+      EXPECT_EQ(b.desired[i].v, c.desired[i].v);
+      EXPECT_EQ(b.desired[i].x, c.desired[i].x);
+      EXPECT_EQ(b.desired[i].y, c.desired[i].y);
+      EXPECT_EQ(b.desired[i].z, c.desired[i].z);
+    }
+  }
 }
 
 TEST(LcmUrl, ImageReceiversGetALargeSocketBuffer) {

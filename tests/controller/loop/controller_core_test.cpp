@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "controller_fixture.hpp"
@@ -168,7 +169,13 @@ INSTANTIATE_TEST_SUITE_P(
                     m.points.resize(65, m.points[0]);
                     m.n = 65;
                   },
-                  TwistStatus::malformed, FrameProblem::too_many_points}));
+                  TwistStatus::malformed, FrameProblem::too_many_points}),
+    // Stable names: the problem in words and the case's index, never the parameter's bytes.
+    [](const ::testing::TestParamInfo<Malformed>& info) {
+      std::string name = std::string(info.param.name) + "_" + std::to_string(info.index);
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST_F(Controller, StepsEachImageOnceHoweverManyTicksSeeIt) {
   config.servo.law = find_law<6>("bfgs");
