@@ -23,6 +23,12 @@ endif()
 if(ESM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's vptr check breaks LCM's C++ subscribe: the callback receives a pointer 512 bytes off the
+  # subscription object (docs/reliability.md has the minimal program). Clang's vptr check, and GCC's
+  # UBSan without it, run the same program correctly.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-sanitize=vptr)
+  endif()
 endif()
 
 # Warnings apply to our own targets only: third-party headers come in as SYSTEM includes.
