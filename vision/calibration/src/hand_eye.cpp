@@ -1,0 +1,181 @@
+#include "esm/hand_eye.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace esm {
+
+std::string_view describe(HandEyeMethod method) {
+  switch (method) {
+    case HandEyeMethod::tsai: return "tsai";
+    case HandEyeMethod::park: return "park";
+    case HandEyeMethod::horaud: return "horaud";
+    case HandEyeMethod::andreff: return "andreff";
+    case HandEyeMethod::daniilidis: return "daniilidis";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+double angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * kDeg; }
+
+cv::HandEyeCalibrationMethod opencv_method(HandEyeMethod m) {
+  switch (m) {
+    case HandEyeMethod::tsai: return cv::CALIB_HAND_EYE_TSAI;
+    case HandEyeMethod::park: return cv::CALIB_HAND_EYE_PARK;
+    case HandEyeMethod::horaud: return cv::CALIB_HAND_EYE_HORAUD;
+    case HandEyeMethod::andreff: return cv::CALIB_HAND_EYE_ANDREFF;
+    case HandEyeMethod::daniilidis: return cv::CALIB_HAND_EYE_DANIILIDIS;
+  }
+  return cv::CALIB_HAND_EYE_TSAI;
+}
+
+void check_rigid(const Eigen::Isometry3d& T, const std::string& what) {
+  const Eigen::Matrix3d R = T.linear();
+  if (!T.matrix().allFinite()) throw std::invalid_argument(what + " is not finite");
+  if (!((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6) || !(R.determinant() > 0.0)) {
+    throw std::invalid_argument(what + " is not a rotation (not orthonormal)");
+  }
+}
+
+cv::Mat to_cv(const Eigen::Matrix3d& R) {
+  cv::Mat m(3, 3, CV_64F);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m.at<double>(i, j) = R(i, j);
+  }
+  return m;
+}
+
+cv::Mat to_cv(const Eigen::Vector3d& t) { return (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z()); }
+
+}  // namespace
+
+HandEyeResiduals hand_eye_residuals(const std::vector<HandEyeSample>& samples, const Eigen::Isometry3d& X) {
+  HandEyeResiduals r;
+  const std::size_t n = samples.size();
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Eigen::Isometry3d A = samples[i].T_base_flange.inverse() * samples[j].T_base_flange;
+      const Eigen::Isometry3d B = samples[i].T_camera_target * samples[j].T_camera_target.inverse();
+      const Eigen::Isometry3d E = (A * X).inverse() * (X * B);
+      r.pair_rotation_deg += std::pow(angle_deg(E.linear()), 2);
+      r.pair_translation_mm += (E.translation() * 1e3).squaredNorm();
+      ++pairs;
+    }
+  }
+  if (pairs > 0) {
+    r.pair_rotation_deg = std::sqrt(r.pair_rotation_deg / pairs);
+    r.pair_translation_mm = std::sqrt(r.pair_translation_mm / pairs);
+  }
+  std::vector<Eigen::Isometry3d> targets;
+  Eigen::Vector3d mean_t = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d sum_R = Eigen::Matrix3d::Zero();
+  for (const HandEyeSample& s : samples) {
+    targets.push_back(s.T_base_flange * X * s.T_camera_target);
+    mean_t += targets.back().translation() / static_cast<double>(n);
+    sum_R += targets.back().linear();
+  }
+  // The chordal mean rotation: the rotation nearest (Frobenius) to the mean of the matrices.
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum_R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d mean_R = svd.matrixU() * svd.matrixV().transpose();
+  if (mean_R.determinant() < 0) {
+    Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+    flip(2, 2) = -1;
+    mean_R = svd.matrixU() * flip * svd.matrixV().transpose();
+  }
+  for (const Eigen::Isometry3d& T : targets) {
+    r.target_translation_mm += ((T.translation() - mean_t) * 1e3).squaredNorm();
+    r.target_rotation_deg += std::pow(angle_deg(mean_R.transpose() * T.linear()), 2);
+  }
+  if (n > 0) {
+    r.target_translation_mm = std::sqrt(r.target_translation_mm / n);
+    r.target_rotation_deg = std::sqrt(r.target_rotation_deg / n);
+  }
+  return r;
+}
+
+HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const HandEyeOptions& options) {
+  if (samples.size() < 3) {
+    throw std::invalid_argument("hand-eye: too few samples: at least 3 pose pairs are needed (with rotations about "
+                                "two different axes), got " + std::to_string(samples.size()));
+  }
+  std::vector<cv::Mat> R_base_flange, t_base_flange, R_camera_target, t_camera_target;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const std::string name = "hand-eye: sample " + std::to_string(i);
+    check_rigid(samples[i].T_base_flange, name + ": T_base_flange");
+    check_rigid(samples[i].T_camera_target, name + ": T_camera_target");
+    R_base_flange.push_back(to_cv(Eigen::Matrix3d(samples[i].T_base_flange.linear())));
+    t_base_flange.push_back(to_cv(Eigen::Vector3d(samples[i].T_base_flange.translation())));
+    R_camera_target.push_back(to_cv(Eigen::Matrix3d(samples[i].T_camera_target.linear())));
+    t_camera_target.push_back(to_cv(Eigen::Vector3d(samples[i].T_camera_target.translation())));
+  }
+  HandEyeReport report;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (std::size_t j = i + 1; j < samples.size(); ++j) {
+      const Eigen::AngleAxisd a(Eigen::Matrix3d(
+          (samples[i].T_base_flange.linear().transpose() * samples[j].T_base_flange.linear())));
+      const Eigen::Vector3d r = a.angle() * a.axis();
+      scatter += r * r.transpose();
+      ++pairs;
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter / static_cast<double>(pairs));
+  const Eigen::Vector3d lambda = eigen.eigenvalues().cwiseMax(0.0);  // ascending
+  report.rotation_spread_deg[0] = std::sqrt(lambda(2)) * kDeg;
+  report.rotation_spread_deg[1] = std::sqrt(lambda(1)) * kDeg;
+
+  for (HandEyeMethod method : kHandEyeMethods) {
+    cv::Mat R, t;
+    HandEyeSolution s;
+    s.method = method;
+    cv::calibrateHandEye(R_base_flange, t_base_flange, R_camera_target, t_camera_target, R, t, opencv_method(method));
+    Eigen::Matrix3d R_eigen;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) R_eigen(i, j) = R.at<double>(i, j);
+    }
+    s.T_flange_camera.linear() = R_eigen;
+    s.T_flange_camera.translation() = Eigen::Vector3d(t.at<double>(0), t.at<double>(1), t.at<double>(2));
+    if (!s.T_flange_camera.matrix().allFinite()) {
+      report.warnings.push_back(std::string(describe(method)) + " gave no finite solution");
+      s.residuals = {INFINITY, INFINITY, INFINITY, INFINITY};
+    } else {
+      s.residuals = hand_eye_residuals(samples, s.T_flange_camera);
+    }
+    report.solutions.push_back(s);
+  }
+  for (std::size_t i = 1; i < report.solutions.size(); ++i) {
+    if (report.solutions[i].residuals.target_translation_mm <
+        report.solutions[report.best].residuals.target_translation_mm) {
+      report.best = i;
+    }
+  }
+  if (report.rotation_spread_deg[1] < options.min_rotation_spread_deg) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "the flange rotates too little: %.2f deg RMS about its best-covered axis and %.2f deg about the "
+                  "second (%.1f deg needed): eMc's translation is poorly determined, whatever the residuals say; "
+                  "rotate the flange by 15-30 deg about at least two different axes between samples",
+                  report.rotation_spread_deg[0], report.rotation_spread_deg[1], options.min_rotation_spread_deg);
+    report.warnings.push_back(text);
+  }
+  if (samples.size() < 8) {
+    report.warnings.push_back("only " + std::to_string(samples.size()) +
+                              " samples: 10 or more, spread over the workspace, average the noise out");
+  }
+  return report;
+}
+
+}  // namespace esm

@@ -1,0 +1,195 @@
+#include "esm/hand_eye_files.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "esm/calibration_file.hpp"
+#include "esm/se3.hpp"
+
+namespace esm {
+
+namespace {
+
+constexpr const char* kHeader =
+    "base_flange_tx,base_flange_ty,base_flange_tz,base_flange_rx,base_flange_ry,base_flange_rz,"
+    "camera_target_tx,camera_target_ty,camera_target_tz,camera_target_rx,camera_target_ry,camera_target_rz";
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("'" + path + "': cannot read the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string pose_list(const Eigen::Isometry3d& T) {
+  const Vector6d v = pose_to_vector(T);
+  char text[256];
+  std::snprintf(text, sizeof text, "[%.9g, %.9g, %.9g, %.9g, %.9g, %.9g]", v(0), v(1), v(2), v(3), v(4), v(5));
+  return text;
+}
+
+std::set<std::string> top_level_keys(const cv::FileStorage& fs) {
+  std::set<std::string> keys;
+  for (const std::string& k : fs.root().keys()) keys.insert(k);
+  return keys;
+}
+
+}  // namespace
+
+std::string format_hand_eye_samples(const std::vector<HandEyeSample>& samples) {
+  std::ostringstream out;
+  out << "# Hand-eye samples: T_base_flange then T_camera_target, each (t m, rotation vector rad).\n" << kHeader << "\n";
+  for (const HandEyeSample& s : samples) {
+    const Vector6d a = pose_to_vector(s.T_base_flange), b = pose_to_vector(s.T_camera_target);
+    char line[512];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", a(0),
+                  a(1), a(2), a(3), a(4), a(5), b(0), b(1), b(2), b(3), b(4), b(5));
+    out << line;
+  }
+  return out.str();
+}
+
+std::vector<HandEyeSample> parse_hand_eye_samples(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool header = false;
+  std::vector<HandEyeSample> samples;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = "line " + std::to_string(number) + ": ";
+    if (!header) {
+      if (line != kHeader) throw std::invalid_argument(where + "expected the header " + std::string(kHeader));
+      header = true;
+      continue;
+    }
+    std::vector<double> v;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(field.c_str(), &end);
+      if (end == field.c_str() || *end != '\0' || !std::isfinite(x)) {
+        throw std::invalid_argument(where + "'" + field + "' is not a finite number");
+      }
+      v.push_back(x);
+    }
+    if (v.size() != 12) throw std::invalid_argument(where + "12 numbers expected, " + std::to_string(v.size()) + " found");
+    samples.push_back({pose_from_vector(Vector6d(v.data())), pose_from_vector(Vector6d(v.data() + 6))});
+  }
+  if (!header) throw std::invalid_argument("no header line (" + std::string(kHeader) + ")");
+  return samples;
+}
+
+std::vector<HandEyeSample> load_hand_eye_samples(const std::string& path) {
+  try {
+    return parse_hand_eye_samples(read_text(path));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("samples '" + path + "': " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(std::string("samples ") + e.what());
+  }
+}
+
+void write_hand_eye_samples(const std::string& path, const std::vector<HandEyeSample>& samples) {
+  write_file_atomically(path, format_hand_eye_samples(samples), [&](const std::string& written) {
+    if (load_hand_eye_samples(written).size() != samples.size()) throw std::runtime_error("the samples read back differ");
+  });
+}
+
+std::string with_eMc(const std::string& text, const Eigen::Isometry3d& T_flange_camera) {
+  const std::string entry = "eMc: " + pose_list(T_flange_camera) + "   # T_flange_camera: t (m), rotation vector (rad)";
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::regex key(R"(^eMc\s*:(.*)$)");
+  std::ostringstream out;
+  bool replaced = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    if (replaced || !std::regex_match(lines[i], m, key)) {
+      out << lines[i] << "\n";
+      continue;
+    }
+    std::string rest = m[1].str();
+    const auto comment = rest.find('#');
+    const std::string value = comment == std::string::npos ? rest : rest.substr(0, comment);
+    if (value.find('[') != std::string::npos) {
+      // A flow list, maybe over several lines: skip to its closing bracket.
+      std::size_t j = i;
+      while (lines[j].find(']') == std::string::npos) {
+        if (++j == lines.size()) throw std::invalid_argument("eMc: '[' without its ']'");
+      }
+      i = j;
+    } else if (value.find_first_not_of(" \t") == std::string::npos) {
+      // A block list: the following indented or '-' lines.
+      while (i + 1 < lines.size() && !lines[i + 1].empty() && (lines[i + 1][0] == ' ' || lines[i + 1][0] == '-')) ++i;
+    }
+    out << entry << "\n";
+    replaced = true;
+  }
+  if (!replaced) {
+    if (lines.empty()) out << "%YAML:1.0\n---\n";
+    out << entry << "\n";
+  }
+  return out.str();
+}
+
+Eigen::Isometry3d load_eMc(const std::string& path) {
+  const std::string where = "robot file '" + path + "': ";
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw std::runtime_error(where + "cannot open it");
+    const cv::FileNode node = fs["eMc"];
+    if (!node.isSeq() || node.size() != 6) throw std::runtime_error(where + "eMc must be [tx, ty, tz, rx, ry, rz]");
+    Vector6d v;
+    for (int i = 0; i < 6; ++i) {
+      if (!node[i].isReal() && !node[i].isInt()) throw std::runtime_error(where + "eMc must hold 6 numbers");
+      v(i) = static_cast<double>(node[i]);
+    }
+    if (!v.allFinite()) throw std::runtime_error(where + "eMc is not finite");
+    return pose_from_vector(v);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(where + "not readable YAML (" + e.msg + ")");
+  }
+}
+
+void write_robot_file(const std::string& in_path, const std::string& out_path, const Eigen::Isometry3d& T_flange_camera) {
+  std::string text;
+  std::set<std::string> keys;
+  if (!in_path.empty()) {
+    text = read_text(in_path);
+    try {
+      cv::FileStorage fs(in_path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+      if (!fs.isOpened()) throw std::runtime_error("robot file '" + in_path + "': cannot open it");
+      keys = top_level_keys(fs);
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error("robot file '" + in_path + "': not readable YAML (" + e.msg + ")");
+    }
+  }
+  keys.insert("eMc");
+  std::string updated;
+  try {
+    updated = with_eMc(text, T_flange_camera);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("robot file '" + in_path + "': " + e.what());
+  }
+  write_file_atomically(out_path, updated, [&](const std::string& written) {
+    cv::FileStorage fs(written, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+    if (top_level_keys(fs) != keys) throw std::runtime_error("the rewritten file's keys differ from the original's");
+    const Eigen::Isometry3d back = load_eMc(written);
+    if (!back.isApprox(T_flange_camera, 1e-6)) throw std::runtime_error("eMc read back differs");
+  });
+}
+
+}  // namespace esm

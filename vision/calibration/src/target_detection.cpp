@@ -1,0 +1,151 @@
+#include "esm/target_detection.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "esm/grey_image.hpp"
+
+namespace esm {
+
+void validate(const TargetDetectionOptions& options) {
+  if (options.min_tags < 1) throw std::invalid_argument("target detection: min_tags must be >= 1");
+  validate(options.apriltag);
+}
+
+TargetDetector::TargetDetector(CalibrationTarget target, const TargetDetectionOptions& options)
+    : target_(std::move(target)), options_(options), apriltag_([&] {
+        validate(options);
+        AprilTagOptions apriltag = options.apriltag;
+        if (const auto* grid = std::get_if<AprilGrid>(&target_)) apriltag.family = grid->family;
+        return apriltag;
+      }()) {
+  validate(target_);
+}
+
+TargetView TargetDetector::detect(const cv::Mat& image, const std::string& name) {
+  TargetView view;
+  view.name = name;
+  view.image_size = image.size();
+  if (image.empty()) {
+    view.problem = "empty or unreadable image";
+    return view;
+  }
+  GreyImage grey = to_grey8(image);
+  if (grey.grey.empty()) {
+    view.problem = grey.problem;
+    return view;
+  }
+  if (std::holds_alternative<Chessboard>(target_)) return detect_chessboard(grey.grey, std::move(view));
+  return detect_aprilgrid(grey.grey, std::move(view));
+}
+
+TargetView TargetDetector::detect_chessboard(const cv::Mat& grey, TargetView view) const {
+  const Chessboard& board = std::get<Chessboard>(target_);
+  const cv::Size pattern(board.cols, board.rows);
+  std::vector<cv::Point2f> corners;
+  bool found = false;
+  if (options_.chessboard == ChessboardDetector::sector_based) {
+    found = cv::findChessboardCornersSB(grey, pattern, corners,
+                                        cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
+  } else {
+    // OpenCV 4.6's samples/cpp/calibration.cpp, flags and refinement alike.
+    found = cv::findChessboardCorners(
+        grey, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_FAST_CHECK | cv::CALIB_CB_NORMALIZE_IMAGE);
+    if (found) {
+      cv::cornerSubPix(grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
+                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.0001));
+    }
+  }
+  if (!found) {
+    view.problem = "no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) + " chessboard found";
+    return view;
+  }
+  view.object_points = chessboard_corners(board);
+  view.image_points = corners;
+  return view;
+}
+
+TargetView TargetDetector::detect_aprilgrid(const cv::Mat& grey, TargetView view) {
+  const AprilGrid& grid = std::get<AprilGrid>(target_);
+  std::map<int, const GridTag*> by_id;
+  for (const GridTag& t : grid.tags) by_id[t.id] = &t;
+  const std::vector<TagDetection> detections = apriltag_.detect(grey);
+  std::map<int, int> count;
+  for (const TagDetection& d : detections) ++count[d.id];
+  for (const auto& [id, n] : count) {
+    if (!by_id.count(id)) {
+      view.notes.push_back("tag id " + std::to_string(id) + " is not in the grid: ignored");
+    } else if (n > 1) {
+      view.notes.push_back("tag id " + std::to_string(id) + " seen " + std::to_string(n) + " times: all dropped");
+    }
+  }
+  for (const TagDetection& d : detections) {
+    const auto it = by_id.find(d.id);
+    if (it == by_id.end() || count[d.id] != 1) continue;
+    const std::array<Eigen::Vector3d, 4> object = grid_tag_corners(*it->second);
+    for (int k = 0; k < 4; ++k) {
+      view.object_points.emplace_back(static_cast<float>(object[k].x()), static_cast<float>(object[k].y()), 0.0f);
+      view.image_points.emplace_back(static_cast<float>(d.corners_px[k].x()), static_cast<float>(d.corners_px[k].y()));
+    }
+    view.tag_ids.push_back(d.id);
+  }
+  if (static_cast<int>(view.tag_ids.size()) < options_.min_tags) {
+    view.problem = std::to_string(view.tag_ids.size()) + " grid tag" + (view.tag_ids.size() == 1 ? "" : "s") +
+                   " found, " + std::to_string(options_.min_tags) + " needed";
+  }
+  return view;
+}
+
+std::optional<TargetPose> estimate_target_pose(const TargetView& view, const CameraCalibration& camera) {
+  if (!view.usable() || view.object_points.size() < 4) return std::nullopt;
+  const PinholeCamera& c = camera.pinhole;
+  const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+  cv::Mat rvec, tvec;
+  if (!cv::solvePnP(view.object_points, view.image_points, K, camera.distortion, rvec, tvec, false,
+                    cv::SOLVEPNP_ITERATIVE)) {
+    return std::nullopt;
+  }
+  cv::solvePnPRefineLM(view.object_points, view.image_points, K, camera.distortion, rvec, tvec);
+  std::vector<cv::Point2f> reprojected;
+  cv::projectPoints(view.object_points, rvec, tvec, K, camera.distortion, reprojected);
+  double squared = 0.0;
+  for (std::size_t i = 0; i < reprojected.size(); ++i) {
+    const cv::Point2f e = reprojected[i] - view.image_points[i];
+    squared += e.dot(e);
+  }
+  TargetPose pose;
+  Vector6d v;
+  v << tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2), rvec.at<double>(0), rvec.at<double>(1),
+      rvec.at<double>(2);
+  pose.T_camera_target = pose_from_vector(v);
+  pose.rms_px = std::sqrt(squared / static_cast<double>(reprojected.size()));
+  if (!std::isfinite(pose.rms_px) || !(pose.T_camera_target.translation().z() > 0.0)) return std::nullopt;
+  return pose;
+}
+
+cv::Mat draw_target_view(const cv::Mat& image, const TargetView& view) {
+  cv::Mat out;
+  const GreyImage grey = to_grey8(image);
+  if (grey.grey.empty()) return out;
+  cv::cvtColor(grey.grey, out, cv::COLOR_GRAY2BGR);
+  constexpr int shift = 4;
+  constexpr double scale = 1 << shift;
+  for (std::size_t i = 0; i < view.image_points.size(); ++i) {
+    const cv::Point2f& p = view.image_points[i];
+    const cv::Point at(cvRound(p.x * scale), cvRound(p.y * scale));
+    cv::circle(out, at, 3 << shift, i == 0 ? cv::Scalar(255, 0, 0) : cv::Scalar(0, 200, 0), 1, cv::LINE_AA, shift);
+  }
+  const std::string caption = view.usable()
+                                  ? view.name + ": " + std::to_string(view.image_points.size()) + " points"
+                                  : view.name + ": " + view.problem;
+  cv::putText(out, caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              view.usable() ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+  return out;
+}
+
+}  // namespace esm
