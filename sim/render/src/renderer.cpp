@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -61,9 +63,13 @@ struct Renderer::Impl {
   int buffer_width = 0;
   int buffer_height = 0;
   std::map<std::pair<std::string, int>, Texture> textures;
-  // The distortion remap, for the camera it was made for.
-  CameraCalibration distortion_camera;
-  cv::Mat distortion_map_x, distortion_map_y;
+  // The distortion remap, for the camera it was made for (see distortion_map).
+  struct DistortionMap {
+    CameraCalibration camera;
+    PinholeCamera ideal;  // the undistorted view to render: the camera's, widened to hold every ray
+    cv::Mat x, y;         // per sample of the distorted image, where it lies in the ideal samples
+  };
+  DistortionMap distortion;
   cv::RNG rng;
 
   explicit Impl(const RenderOptions& o) : options(o), rng(o.noise_seed) {
@@ -111,8 +117,7 @@ struct Renderer::Impl {
     return textures.emplace(key, t).first->second;
   }
 
-  void draw(const Scene& scene, const Eigen::Isometry3d& T_world_camera, int k) {
-    const PinholeCamera& c = scene.camera.pinhole;
+  void draw(const PinholeCamera& c, const Scene& scene, const Eigen::Isometry3d& T_world_camera, int k) {
     // Pixel u's k samples are the supersampled pixels k u .. k u + k - 1, centred on k u + (k - 1) / 2:
     // the supersampled camera is (k fx, k cx + (k - 1) / 2), and likewise for y.
     const double offset = 0.5 * (k - 1);
@@ -150,52 +155,87 @@ struct Renderer::Impl {
     }
   }
 
-  void apply_distortion(const CameraCalibration& camera, cv::Mat& image) {
-    if (!camera.has_distortion()) return;
+  static bool same_camera(const CameraCalibration& a, const CameraCalibration& b) {
+    const PinholeCamera &p = a.pinhole, &q = b.pinhole;
+    return a.distortion == b.distortion && p.fx == q.fx && p.fy == q.fy && p.cx == q.cx && p.cy == q.cy &&
+           p.width == q.width && p.height == q.height;
+  }
+
+  // OpenCV's model maps a ray to a distorted pixel (cv::projectPoints); a distorted image is drawn by
+  // looking up, for each of its k x k samples per pixel, the ray through it: cv::undistortPoints,
+  // iterated to 1e-9 px (its default 5 iterations leave tenths of a pixel at the image's edges). The
+  // ideal view is rendered at the same k samples per pixel and widened, since under barrel distortion
+  // the distorted image's corners see rays outside the undistorted image. The samples are then
+  // averaged as in the ideal render, so edges keep their coverage-weighted grey levels.
+  const DistortionMap& distortion_map(const CameraCalibration& camera) {
+    if (!distortion.x.empty() && same_camera(distortion.camera, camera)) return distortion;
     const PinholeCamera& c = camera.pinhole;
-    if (distortion_map_x.empty() || distortion_camera.distortion != camera.distortion ||
-        distortion_camera.pinhole.width != c.width || distortion_camera.pinhole.height != c.height ||
-        distortion_camera.pinhole.fx != c.fx || distortion_camera.pinhole.fy != c.fy ||
-        distortion_camera.pinhole.cx != c.cx || distortion_camera.pinhole.cy != c.cy) {
-      // Each pixel of the distorted image looks up where its ray lands in the ideal image.
-      std::vector<cv::Point2f> distorted;
-      distorted.reserve(static_cast<std::size_t>(c.width) * c.height);
-      for (int v = 0; v < c.height; ++v) {
-        for (int u = 0; u < c.width; ++u) distorted.emplace_back(static_cast<float>(u), static_cast<float>(v));
+    const int k = options.supersampling;
+    std::vector<cv::Point2f> samples;
+    samples.reserve(static_cast<std::size_t>(k * c.width) * (k * c.height));
+    for (int v = 0; v < k * c.height; ++v) {
+      for (int u = 0; u < k * c.width; ++u) {
+        samples.emplace_back(static_cast<float>((u + 0.5) / k - 0.5), static_cast<float>((v + 0.5) / k - 0.5));
       }
-      const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
-      std::vector<cv::Point2f> ideal;
-      cv::undistortPoints(distorted, ideal, K, camera.distortion, cv::noArray(), K);
-      cv::Mat map = cv::Mat(ideal, true).reshape(2, c.height);
-      std::vector<cv::Mat> xy;
-      cv::split(map, xy);
-      distortion_map_x = xy[0];
-      distortion_map_y = xy[1];
-      distortion_camera = camera;
     }
-    cv::Mat out;
-    cv::remap(image, out, distortion_map_x, distortion_map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
-              cv::Scalar(options.background));
-    image = out;
+    const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+    std::vector<cv::Point2f> ideal;
+    cv::undistortPoints(samples, ideal, K, camera.distortion, cv::noArray(), K,
+                        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-9));
+    // Widen the ideal view to the rays' extent, by at most one image size on each side.
+    double x_min = 0, y_min = 0, x_max = c.width - 1.0, y_max = c.height - 1.0;
+    for (const cv::Point2f& p : ideal) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+      x_min = std::min<double>(x_min, p.x), x_max = std::max<double>(x_max, p.x);
+      y_min = std::min<double>(y_min, p.y), y_max = std::max<double>(y_max, p.y);
+    }
+    const int left = std::min(c.width, static_cast<int>(std::ceil(-x_min)) + 1);
+    const int top = std::min(c.height, static_cast<int>(std::ceil(-y_min)) + 1);
+    const int right = std::min(c.width, static_cast<int>(std::ceil(x_max - (c.width - 1))) + 1);
+    const int bottom = std::min(c.height, static_cast<int>(std::ceil(y_max - (c.height - 1))) + 1);
+    distortion.ideal = {c.fx, c.fy, c.cx + left, c.cy + top, c.width + left + right, c.height + top + bottom};
+    // Ideal pixel u holds the samples k u .. k u + k - 1, centred on k u + (k - 1) / 2 (see draw).
+    distortion.x.create(k * c.height, k * c.width, CV_32F);
+    distortion.y.create(k * c.height, k * c.width, CV_32F);
+    const float offset = 0.5f * (k - 1);
+    for (std::size_t n = 0; n < ideal.size(); ++n) {
+      const int row = static_cast<int>(n / (k * c.width)), col = static_cast<int>(n % (k * c.width));
+      const bool finite = std::isfinite(ideal[n].x) && std::isfinite(ideal[n].y);
+      distortion.x.at<float>(row, col) = finite ? k * (ideal[n].x + left) + offset : -1e6f;
+      distortion.y.at<float>(row, col) = finite ? k * (ideal[n].y + top) + offset : -1e6f;
+    }
+    distortion.camera = camera;
+    return distortion;
+  }
+
+  // The k x k samples per pixel of the view from camera c, as 8-bit grey.
+  cv::Mat draw_samples(const PinholeCamera& c, const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
+    const int k = options.supersampling;
+    make_current(k * c.width, k * c.height);
+    draw(c, scene, T_world_camera, k);
+    const cv::Mat rgba(k * c.height, k * c.width, CV_8UC4, buffer.data());
+    cv::Mat grey;
+    cv::extractChannel(rgba, grey, 0);
+    return grey;
   }
 
   cv::Mat render(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
     validate(scene.camera);
     const PinholeCamera& c = scene.camera.pinhole;
-    const int k = options.supersampling;
-    make_current(k * c.width, k * c.height);
-    draw(scene, T_world_camera, k);
-    const cv::Mat rgba(k * c.height, k * c.width, CV_8UC4, buffer.data());
-    cv::Mat grey;
-    cv::extractChannel(rgba, grey, 0);
-    const bool degrade = (options.distort && scene.camera.has_distortion()) || options.blur_sigma > 0.0 ||
-                         options.noise_sigma > 0.0;
+    const bool distort = options.distort && scene.camera.has_distortion();
     cv::Mat image;
-    // INTER_AREA with an integer factor is the box filter that averages each pixel's samples.
-    cv::resize(grey, image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
-    if (!degrade) return image;
-    image.convertTo(image, CV_32F);
-    if (options.distort) apply_distortion(scene.camera, image);
+    if (distort) {
+      const DistortionMap& map = distortion_map(scene.camera);
+      cv::Mat ideal, samples;
+      draw_samples(map.ideal, scene, T_world_camera).convertTo(ideal, CV_32F);
+      cv::remap(ideal, samples, map.x, map.y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(options.background));
+      cv::resize(samples, image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
+    } else {
+      // INTER_AREA with an integer factor is the box filter that averages each pixel's samples.
+      cv::resize(draw_samples(c, scene, T_world_camera), image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
+      if (options.blur_sigma == 0.0 && options.noise_sigma == 0.0) return image;
+      image.convertTo(image, CV_32F);
+    }
     if (options.blur_sigma > 0.0) cv::GaussianBlur(image, image, cv::Size(), options.blur_sigma);
     if (options.noise_sigma > 0.0) {
       cv::Mat noise(image.size(), CV_32F);
