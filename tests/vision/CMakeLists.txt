@@ -14,3 +14,4 @@ esm_add_test(test_vision_accuracy
   LABELS accuracy)
 target_compile_definitions(test_vision_accuracy PRIVATE
   ESM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/visp-apriltag")
+add_subdirectory(calibration)

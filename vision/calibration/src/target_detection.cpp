@@ -70,6 +70,24 @@ TargetView TargetDetector::detect_chessboard(const cv::Mat& grey, TargetView vie
   return view;
 }
 
+namespace {
+
+// Whether the tag's white border (one cell wide around the black square) lies inside the image with
+// a pixel to spare: a quad cut by the image's edge has wrong corners, off by up to a pixel on rendered
+// images. The border is extrapolated from the corners, 10/8 of the way out from the centre for
+// tag36h11 (an approximation under perspective, good to a fraction of a cell).
+bool white_border_inside(const TagDetection& d, cv::Size size) {
+  for (const Eigen::Vector2d& corner : d.corners_px) {
+    const Eigen::Vector2d outer = d.centre_px + 1.25 * (corner - d.centre_px);
+    if (outer.x() < 1.0 || outer.y() < 1.0 || outer.x() > size.width - 2.0 || outer.y() > size.height - 2.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 TargetView TargetDetector::detect_aprilgrid(const cv::Mat& grey, TargetView view) {
   const AprilGrid& grid = std::get<AprilGrid>(target_);
   std::map<int, const GridTag*> by_id;
@@ -84,15 +102,24 @@ TargetView TargetDetector::detect_aprilgrid(const cv::Mat& grey, TargetView view
       view.notes.push_back("tag id " + std::to_string(id) + " seen " + std::to_string(n) + " times: all dropped");
     }
   }
+  int cut = 0;
   for (const TagDetection& d : detections) {
     const auto it = by_id.find(d.id);
     if (it == by_id.end() || count[d.id] != 1) continue;
+    if (!white_border_inside(d, grey.size())) {
+      ++cut;
+      continue;
+    }
     const std::array<Eigen::Vector3d, 4> object = grid_tag_corners(*it->second);
     for (int k = 0; k < 4; ++k) {
       view.object_points.emplace_back(static_cast<float>(object[k].x()), static_cast<float>(object[k].y()), 0.0f);
       view.image_points.emplace_back(static_cast<float>(d.corners_px[k].x()), static_cast<float>(d.corners_px[k].y()));
     }
     view.tag_ids.push_back(d.id);
+  }
+  if (cut > 0) {
+    view.notes.push_back(std::to_string(cut) + " tag" + (cut == 1 ? "" : "s") +
+                         " touching the image's edge dropped (their corners would be clipped)");
   }
   if (static_cast<int>(view.tag_ids.size()) < options_.min_tags) {
     view.problem = std::to_string(view.tag_ids.size()) + " grid tag" + (view.tag_ids.size() == 1 ? "" : "s") +
