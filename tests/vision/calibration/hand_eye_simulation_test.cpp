@@ -1,0 +1,129 @@
+// Hand-eye calibration on a simulated eye-in-hand rig with a known eMc: flange poses around a fixed
+// AprilGrid, the images rendered and detected, corner noise added, the target's pose from
+// cv::solvePnP, then every cv::calibrateHandEye method.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "calibration_test_support.hpp"
+#include "esm/hand_eye.hpp"
+
+namespace esm {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+Eigen::Isometry3d true_eMc() {
+  Vector6d v;
+  v << 0.032, -0.051, 0.084, 0.10, -0.20, 0.15;  // T_flange_camera: a camera offset and turned on the flange
+  return pose_from_vector(v);
+}
+
+Eigen::Isometry3d true_T_base_target() {
+  Vector6d v;
+  v << 0.55, -0.10, 0.02, 3.0, 0.1, 0.05;  // the grid on the table, facing up at the arm
+  return pose_from_vector(v);
+}
+
+// Camera poses in the target frame: looking at the grid's centre from 0.35-0.5 m, tilted by up to
+// max_tilt about random axes and rolled by up to max_roll.
+std::vector<Eigen::Isometry3d> rig_views(int count, double max_tilt, double max_roll, unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const Eigen::Vector3d centre = test::grid_centre(test::test_grid());
+  std::vector<Eigen::Isometry3d> views;
+  for (int i = 0; i < count; ++i) {
+    views.push_back(test::view_pose(centre, uniform(0.35, 0.5), uniform(0.3, 1.0) * max_tilt,
+                                    uniform(0.0, 2 * std::numbers::pi), uniform(-max_roll, max_roll), 0.0, 0.0));
+  }
+  return views;
+}
+
+struct RigResult {
+  HandEyeReport report;
+  std::vector<double> translation_error_mm, rotation_error_deg;  // per method
+};
+
+RigResult run_rig(const std::vector<Eigen::Isometry3d>& T_target_camera, double corner_noise_px, const char* what) {
+  const AprilGrid grid = test::test_grid();
+  const CameraCalibration camera = test::true_camera(true);
+  RenderOptions render;
+  render.distort = true;
+  const std::vector<TargetView> views = test::rendered_views(grid, camera, T_target_camera, render);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(corner_noise_px));
+  std::vector<HandEyeSample> samples;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    TargetView view = views[i];
+    if (!view.usable()) continue;
+    for (cv::Point2f& p : view.image_points) p += cv::Point2f(noise(rng), noise(rng));
+    const auto pose = estimate_target_pose(view, camera);
+    if (!pose) continue;
+    const Eigen::Isometry3d T_base_camera = true_T_base_target() * T_target_camera[i];
+    samples.push_back({T_base_camera * true_eMc().inverse(), pose->T_camera_target});
+  }
+  RigResult r;
+  r.report = solve_hand_eye(samples);
+  std::printf("%s: %zu samples, rotation spread %.1f / %.1f deg\n", what, samples.size(),
+              r.report.rotation_spread_deg[0], r.report.rotation_spread_deg[1]);
+  for (const HandEyeSolution& s : r.report.solutions) {
+    const Eigen::Isometry3d error = true_eMc().inverse() * s.T_flange_camera;
+    r.translation_error_mm.push_back((s.T_flange_camera.translation() - true_eMc().translation()).norm() * 1e3);
+    r.rotation_error_deg.push_back(Eigen::AngleAxisd(error.linear()).angle() * kDeg);
+    std::printf("  %-10s error %.3f mm %.4f deg | residuals AX=XB %.4f deg %.3f mm, T_base_target %.4f deg %.3f mm\n",
+                std::string(describe(s.method)).c_str(), r.translation_error_mm.back(), r.rotation_error_deg.back(),
+                s.residuals.pair_rotation_deg, s.residuals.pair_translation_mm, s.residuals.target_rotation_deg,
+                s.residuals.target_translation_mm);
+  }
+  for (const std::string& w : r.report.warnings) std::printf("  warning: %s\n", w.c_str());
+  return r;
+}
+
+bool warns_about_rotation(const HandEyeReport& report) {
+  for (const std::string& w : report.warnings) {
+    if (w.find("rotates too little") != std::string::npos) return true;
+  }
+  return false;
+}
+
+// Measured: 0.16-0.19 mm and 0.013 deg for every method.
+TEST(HandEyeSimulation, RecoversEMcWithinAMillimetreAndATenthOfADegreeAtATenthOfAPixel) {
+  const RigResult r = run_rig(rig_views(15, 35.0 / kDeg, 0.6, 21), 0.1, "0.1 px corner noise");
+  ASSERT_EQ(r.report.solutions.size(), 5u);
+  EXPECT_FALSE(warns_about_rotation(r.report));
+  const std::size_t best = r.report.best;
+  EXPECT_LT(r.translation_error_mm[best], 1.0);
+  EXPECT_LT(r.rotation_error_deg[best], 0.1);
+  // Every method, not only the best, lands within the bounds on well-spread poses.
+  for (std::size_t m = 0; m < r.report.solutions.size(); ++m) {
+    EXPECT_LT(r.translation_error_mm[m], 1.0) << describe(r.report.solutions[m].method);
+    EXPECT_LT(r.rotation_error_deg[m], 0.1) << describe(r.report.solutions[m].method);
+  }
+}
+
+TEST(HandEyeSimulation, HalfAPixelOfNoiseStaysWithinAFewMillimetres) {
+  const RigResult r = run_rig(rig_views(15, 35.0 / kDeg, 0.6, 21), 0.5, "0.5 px corner noise");
+  // Measured: 0.72 mm and 0.062 deg for the best method.
+  EXPECT_FALSE(warns_about_rotation(r.report));
+  EXPECT_LT(r.translation_error_mm[r.report.best], 2.0);
+  EXPECT_LT(r.rotation_error_deg[r.report.best], 0.2);
+}
+
+TEST(HandEyeSimulation, PosesThatRotateTooLittleGiveAWarning) {
+  const RigResult r = run_rig(rig_views(15, 2.0 / kDeg, 0.02, 21), 0.1, "flange rotating by 2 deg at most");
+  EXPECT_TRUE(warns_about_rotation(r.report));
+  EXPECT_LT(r.report.rotation_spread_deg[1], 5.0);
+  // Why a warning and not the residuals: they stay below a millimetre (measured 0.16-0.77 mm) while
+  // every method misses eMc by millimetres (measured 4.3-9.9 mm).
+  for (std::size_t m = 0; m < r.report.solutions.size(); ++m) {
+    EXPECT_LT(r.report.solutions[m].residuals.target_translation_mm, 1.0);
+    EXPECT_GT(r.translation_error_mm[m], 2.0);
+  }
+}
+
+}  // namespace
+}  // namespace esm
