@@ -27,7 +27,7 @@ struct Config {
   std::string out;
   std::string draw;
   std::string model = "opencv4";
-  std::string detector = "sb";
+  std::string detector = "classic";
   esm::CalibrationOptions calibration;
   esm::TargetDetectionOptions detection;
   esm::CalibrationTarget target;
@@ -64,8 +64,8 @@ std::optional<int> parse(int argc, char** argv, Config& c) {
   flags.add("aspect-ratio", "fx / fy with --fix-aspect-ratio", c.calibration.aspect_ratio, "R");
   flags.add_switch("fix-principal-point", "hold (cx, cy) at the image centre", c.calibration.fix_principal_point);
   flags.add("min-views", "refuse with fewer views than this", c.calibration.min_views, "N");
-  flags.add("detector", "chessboard detector: sb (findChessboardCornersSB) or classic (findChessboardCorners + "
-            "cornerSubPix, as OpenCV's sample)", c.detector, "D");
+  flags.add("detector", "chessboard detector: classic (findChessboardCorners + cornerSubPix, as OpenCV's sample) "
+            "or sb (findChessboardCornersSB)", c.detector, "D");
   flags.add("min-tags", "AprilGrid tags a view needs", c.detection.min_tags, "N");
   if (const auto exit = flags.parse(argc, argv)) return exit;
   try {

@@ -17,13 +17,15 @@
 
 namespace esm {
 
+// On OpenCV's 13 sample photos the two give focal lengths 0.9 % apart (docs/calibration.md); classic
+// is the default because it reproduces OpenCV's calibration sample exactly.
 enum class ChessboardDetector {
-  sector_based,  // cv::findChessboardCornersSB (accurate, robust to blur and distortion)
   classic,       // cv::findChessboardCorners + cv::cornerSubPix, as OpenCV's calibration sample does
+  sector_based,  // cv::findChessboardCornersSB (EXHAUSTIVE | ACCURACY): lower RMS on the same photos
 };
 
 struct TargetDetectionOptions {
-  ChessboardDetector chessboard = ChessboardDetector::sector_based;
+  ChessboardDetector chessboard = ChessboardDetector::classic;
   int min_tags = 2;  // AprilGrid tags a view needs to count
   AprilTagOptions apriltag;
 };
