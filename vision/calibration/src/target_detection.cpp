@@ -44,6 +44,30 @@ TargetView TargetDetector::detect(const cv::Mat& image, const std::string& name)
   return detect_aprilgrid(grey.grey, std::move(view));
 }
 
+namespace {
+
+double grey_at(const cv::Mat& grey, const cv::Point2f& p) {
+  cv::Mat patch;
+  cv::getRectSubPix(grey, cv::Size(3, 3), p, patch, CV_32F);
+  return cv::mean(patch)[0];
+}
+
+// The detectors may report the corners starting from either end of the board. The target frame
+// (calibration_target.hpp) starts at the corner whose outward diagonal square is black (square (0, 0)),
+// its neighbour along the first row being white: from the far end, the two colours swap. This fixes
+// boards whose corner squares differ (9 x 6 inner corners: 10 x 7 squares); a board with an even number
+// of squares both ways looks the same turned half-way round, and stays ambiguous.
+bool is_turned_half_way(const cv::Mat& grey, const std::vector<cv::Point2f>& corners, int cols) {
+  const cv::Point2f p0 = corners[0], along = corners[1] - p0, down = corners[static_cast<std::size_t>(cols)] - p0;
+  const cv::Point2f diagonal = p0 - 0.5f * along - 0.5f * down;
+  const cv::Point2f neighbour = p0 + 0.5f * along - 0.5f * down;
+  const cv::Rect inside(2, 2, grey.cols - 4, grey.rows - 4);
+  if (!inside.contains(diagonal) || !inside.contains(neighbour)) return false;
+  return grey_at(grey, diagonal) > grey_at(grey, neighbour);
+}
+
+}  // namespace
+
 TargetView TargetDetector::detect_chessboard(const cv::Mat& grey, TargetView view) const {
   const Chessboard& board = std::get<Chessboard>(target_);
   const cv::Size pattern(board.cols, board.rows);
@@ -65,6 +89,7 @@ TargetView TargetDetector::detect_chessboard(const cv::Mat& grey, TargetView vie
     view.problem = "no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) + " chessboard found";
     return view;
   }
+  if (is_turned_half_way(grey, corners, board.cols)) std::reverse(corners.begin(), corners.end());
   view.object_points = chessboard_corners(board);
   view.image_points = corners;
   return view;
