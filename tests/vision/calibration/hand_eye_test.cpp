@@ -1,1 +1,173 @@
+// Hand-eye algebra on exact poses: every method finds eMc, the residuals measure what they claim,
+// poor data gets a warning or a refusal, and the files round-trip without touching other keys.
+
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include <opencv2/core.hpp>
+
+#include "esm/hand_eye.hpp"
+#include "esm/hand_eye_files.hpp"
+#include "esm/se3.hpp"
+#include "../vision_test_support.hpp"
+
+namespace esm {
+namespace {
+
+Eigen::Isometry3d pose(double tx, double ty, double tz, double rx, double ry, double rz) {
+  Vector6d v;
+  v << tx, ty, tz, rx, ry, rz;
+  return pose_from_vector(v);
+}
+
+const Eigen::Isometry3d kEMc = pose(0.03, -0.05, 0.08, 0.1, -0.2, 0.15);
+const Eigen::Isometry3d kBaseTarget = pose(0.5, -0.1, 0.0, 3.0, 0.1, 0.0);
+
+// Exact samples: flange poses with rotations of up to max_angle about random axes.
+std::vector<HandEyeSample> exact_samples(int n, double max_angle, unsigned seed = 4) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<HandEyeSample> samples;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d T_base_flange =
+        pose(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng), 0.0, 0.0, 0.0) *
+        pose(0, 0, 0, max_angle * u(rng), max_angle * u(rng), max_angle * u(rng)) * pose(0, 0, 0, 3.1, 0.0, 0.0);
+    samples.push_back({T_base_flange, (T_base_flange * kEMc).inverse() * kBaseTarget});
+  }
+  return samples;
+}
+
+bool warns_about_rotation(const HandEyeReport& report) {
+  for (const std::string& w : report.warnings) {
+    if (w.find("rotates too little") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(HandEye, EveryMethodFindsAnExactEMc) {
+  const HandEyeReport report = solve_hand_eye(exact_samples(10, 0.4));
+  ASSERT_EQ(report.solutions.size(), 5u);
+  for (const HandEyeSolution& s : report.solutions) {
+    EXPECT_LT((s.T_flange_camera.translation() - kEMc.translation()).norm(), 1e-6) << describe(s.method);
+    EXPECT_LT(Eigen::AngleAxisd(Eigen::Matrix3d(s.T_flange_camera.linear().transpose() * kEMc.linear())).angle(), 1e-6)
+        << describe(s.method);
+    EXPECT_LT(s.residuals.pair_translation_mm, 1e-3);
+    EXPECT_LT(s.residuals.target_translation_mm, 1e-3);
+  }
+  EXPECT_FALSE(warns_about_rotation(report));
+}
+
+TEST(HandEye, ResidualsOfAWrongEMcShowItsError) {
+  const std::vector<HandEyeSample> samples = exact_samples(10, 0.4);
+  const Eigen::Isometry3d wrong = kEMc * pose(0.01, 0.0, 0.0, 0.0, 0.0, 0.0);  // 10 mm off along camera x
+  const HandEyeResiduals r = hand_eye_residuals(samples, wrong);
+  EXPECT_GT(r.pair_translation_mm, 2.0);
+  EXPECT_GT(r.target_translation_mm, 2.0);
+  EXPECT_NEAR(r.pair_rotation_deg, 0.0, 1e-9);  // a translation error leaves the rotations consistent
+  const HandEyeResiduals turned = hand_eye_residuals(samples, kEMc * pose(0, 0, 0, 0.0, 0.0, 0.01));
+  EXPECT_GT(turned.pair_rotation_deg, 0.1);
+}
+
+TEST(HandEye, RotationAboutASingleAxisGivesAWarning) {
+  std::vector<HandEyeSample> samples;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Isometry3d T_base_flange = pose(0.4 + 0.02 * i, 0.01 * i, 0.5, 0.0, 0.0, 0.2 * i);
+    samples.push_back({T_base_flange, (T_base_flange * kEMc).inverse() * kBaseTarget});
+  }
+  const HandEyeReport report = solve_hand_eye(samples);
+  EXPECT_GT(report.rotation_spread_deg[0], 20.0);
+  EXPECT_LT(report.rotation_spread_deg[1], 1e-3);
+  EXPECT_TRUE(warns_about_rotation(report));
+}
+
+TEST(HandEye, FewerThanThreeSamplesAreRefusedSayingThreeAreNeeded) {
+  try {
+    solve_hand_eye(exact_samples(2, 0.4));
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 3 pose pairs are needed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(HandEye, APoseThatIsNotRigidIsRefused) {
+  std::vector<HandEyeSample> samples = exact_samples(5, 0.4);
+  samples[2].T_base_flange.linear() *= 1.01;
+  EXPECT_THROW(solve_hand_eye(samples), std::invalid_argument);
+  samples = exact_samples(5, 0.4);
+  samples[1].T_camera_target.translation().x() = NAN;
+  EXPECT_THROW(solve_hand_eye(samples), std::invalid_argument);
+}
+
+TEST(HandEyeFiles, SamplesRoundTripThroughTheCsv) {
+  const test::ScratchDir dir("handeye_samples");
+  const std::vector<HandEyeSample> samples = exact_samples(6, 0.4);
+  write_hand_eye_samples(dir / "samples.csv", samples);
+  const std::vector<HandEyeSample> back = load_hand_eye_samples(dir / "samples.csv");
+  ASSERT_EQ(back.size(), samples.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_TRUE(back[i].T_base_flange.isApprox(samples[i].T_base_flange, 1e-8));
+    EXPECT_TRUE(back[i].T_camera_target.isApprox(samples[i].T_camera_target, 1e-8));
+  }
+}
+
+TEST(HandEyeFiles, AMalformedSampleLineIsRefusedWithItsNumber) {
+  const std::string text = format_hand_eye_samples(exact_samples(3, 0.4)) + "1,2,3\n";
+  try {
+    parse_hand_eye_samples(text);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "line 6: 12 numbers expected, 3 found");
+  }
+  EXPECT_THROW(parse_hand_eye_samples("0,0,0,0,0,0,0,0,0,0,0,0\n"), std::invalid_argument);  // no header
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(HandEyeFiles, RobotFileKeepsEveryOtherKeyAndLineAndReplacesEMc) {
+  const test::ScratchDir dir("handeye_robot");
+  const std::string original =
+      "%YAML:1.0\n---\n# UR5e on the bench\nname: ur5e\njoint_limits: [ 1, 2, 3 ]\n"
+      "eMc: [ 0.0, 0.0,\n       0.1, 0, 0, 0 ]   # guessed\nspeed_limit: 0.25\n";
+  std::ofstream(dir / "robot.yaml") << original;
+  const Eigen::Isometry3d eMc = pose(0.031, -0.052, 0.083, 0.1, -0.2, 0.15);
+  write_robot_file(dir / "robot.yaml", dir / "out.yaml", eMc);
+  const std::string rewritten = read(dir / "out.yaml");
+  EXPECT_NE(rewritten.find("# UR5e on the bench\nname: ur5e\njoint_limits: [ 1, 2, 3 ]\neMc: ["), std::string::npos)
+      << rewritten;
+  EXPECT_NE(rewritten.find("\nspeed_limit: 0.25\n"), std::string::npos) << rewritten;
+  EXPECT_EQ(rewritten.find("guessed"), std::string::npos);
+  EXPECT_TRUE(load_eMc(dir / "out.yaml").isApprox(eMc, 1e-8));
+  EXPECT_EQ(read(dir / "robot.yaml"), original);
+}
+
+TEST(HandEyeFiles, RobotFileWithoutEMcGetsItAppendedAndANewFileHoldsOnlyIt) {
+  const test::ScratchDir dir("handeye_robot_new");
+  std::ofstream(dir / "robot.yaml") << "%YAML:1.0\n---\nname: ur5e\n";
+  write_robot_file(dir / "robot.yaml", dir / "out.yaml", kEMc);
+  EXPECT_TRUE(load_eMc(dir / "out.yaml").isApprox(kEMc, 1e-8));
+  cv::FileStorage fs(dir / "out.yaml", cv::FileStorage::READ);
+  EXPECT_EQ(static_cast<std::string>(fs["name"]), "ur5e");
+  write_robot_file("", dir / "fresh.yaml", kEMc);
+  EXPECT_TRUE(load_eMc(dir / "fresh.yaml").isApprox(kEMc, 1e-8));
+}
+
+TEST(HandEyeFiles, AnUnterminatedEMcIsRefusedAndNothingIsWritten) {
+  const test::ScratchDir dir("handeye_robot_bad");
+  std::ofstream(dir / "robot.yaml") << "name: ur5e\neMc: [ 0, 0, 0,\n";
+  EXPECT_THROW(write_robot_file(dir / "robot.yaml", dir / "out.yaml", kEMc), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.yaml"));
+}
+
+}  // namespace
+}  // namespace esm

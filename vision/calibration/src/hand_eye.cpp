@@ -141,7 +141,16 @@ HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const Ha
     cv::Mat R, t;
     HandEyeSolution s;
     s.method = method;
-    cv::calibrateHandEye(R_base_flange, t_base_flange, R_camera_target, t_camera_target, R, t, opencv_method(method));
+    try {
+      cv::calibrateHandEye(R_base_flange, t_base_flange, R_camera_target, t_camera_target, R, t, opencv_method(method));
+    } catch (const cv::Exception& e) {
+      // Degenerate motions make some methods fail outright (Andreff's rotation cannot be normalised).
+      report.warnings.push_back(std::string(describe(method)) + " failed on these samples (" + e.err + ")");
+      s.T_flange_camera.matrix().setConstant(NAN);
+      s.residuals = {INFINITY, INFINITY, INFINITY, INFINITY};
+      report.solutions.push_back(s);
+      continue;
+    }
     Eigen::Matrix3d R_eigen;
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) R_eigen(i, j) = R.at<double>(i, j);
@@ -161,6 +170,9 @@ HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const Ha
         report.solutions[report.best].residuals.target_translation_mm) {
       report.best = i;
     }
+  }
+  if (!std::isfinite(report.solutions[report.best].residuals.target_translation_mm)) {
+    throw std::invalid_argument("hand-eye: no method gave a solution on these samples (" + report.warnings.front() + ")");
   }
   if (report.rotation_spread_deg[1] < options.min_rotation_spread_deg) {
     char text[400];

@@ -76,7 +76,8 @@ struct HandEyeReport {
 };
 
 // Throws std::invalid_argument: fewer than 3 samples (the message says 3 are needed), a pose that is
-// not a rigid transform (non-finite, or a rotation that is not orthonormal).
+// not a rigid transform (non-finite, or a rotation that is not orthonormal), or no method solving.
+// A method that fails on degenerate samples gets NaN, infinite residuals and a warning.
 HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const HandEyeOptions& options = {});
 
 }  // namespace esm
