@@ -163,7 +163,7 @@ struct Renderer::Impl {
 
   // OpenCV's model maps a ray to a distorted pixel (cv::projectPoints); a distorted image is drawn by
   // looking up, for each of its k x k samples per pixel, the ray through it: cv::undistortPoints,
-  // iterated to 1e-9 px (its default 5 iterations leave tenths of a pixel at the image's edges). The
+  // iterated to 1e-9 px (its default 5 iterations stop short of that where the distortion is strong). The
   // ideal view is rendered at the same k samples per pixel and widened, since under barrel distortion
   // the distorted image's corners see rays outside the undistorted image. The samples are then
   // averaged as in the ideal render, so edges keep their coverage-weighted grey levels.
@@ -171,38 +171,53 @@ struct Renderer::Impl {
     if (!distortion.x.empty() && same_camera(distortion.camera, camera)) return distortion;
     const PinholeCamera& c = camera.pinhole;
     const int k = options.supersampling;
-    std::vector<cv::Point2f> samples;
-    samples.reserve(static_cast<std::size_t>(k * c.width) * (k * c.height));
-    for (int v = 0; v < k * c.height; ++v) {
-      for (int u = 0; u < k * c.width; ++u) {
-        samples.emplace_back(static_cast<float>((u + 0.5) / k - 0.5), static_cast<float>((v + 0.5) / k - 0.5));
-      }
+    // The rays through a grid of whole pixels from -1 to width (and height), then interpolated to the
+    // samples: the map is smooth, so bilinear interpolation over one pixel errs by ~1e-4 px, and it
+    // costs 1/k^2 of the undistortions.
+    const int gw = c.width + 2, gh = c.height + 2;
+    std::vector<cv::Point2d> grid;
+    grid.reserve(static_cast<std::size_t>(gw) * gh);
+    for (int v = -1; v <= c.height; ++v) {
+      for (int u = -1; u <= c.width; ++u) grid.emplace_back(u, v);
     }
     const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
-    std::vector<cv::Point2f> ideal;
-    cv::undistortPoints(samples, ideal, K, camera.distortion, cv::noArray(), K,
+    std::vector<cv::Point2d> ideal;
+    cv::undistortPoints(grid, ideal, K, camera.distortion, cv::noArray(), K,
                         cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-9));
     // Widen the ideal view to the rays' extent, by at most one image size on each side.
     double x_min = 0, y_min = 0, x_max = c.width - 1.0, y_max = c.height - 1.0;
-    for (const cv::Point2f& p : ideal) {
+    for (const cv::Point2d& p : ideal) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-      x_min = std::min<double>(x_min, p.x), x_max = std::max<double>(x_max, p.x);
-      y_min = std::min<double>(y_min, p.y), y_max = std::max<double>(y_max, p.y);
+      x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
+      y_min = std::min(y_min, p.y), y_max = std::max(y_max, p.y);
     }
     const int left = std::min(c.width, static_cast<int>(std::ceil(-x_min)) + 1);
     const int top = std::min(c.height, static_cast<int>(std::ceil(-y_min)) + 1);
     const int right = std::min(c.width, static_cast<int>(std::ceil(x_max - (c.width - 1))) + 1);
     const int bottom = std::min(c.height, static_cast<int>(std::ceil(y_max - (c.height - 1))) + 1);
     distortion.ideal = {c.fx, c.fy, c.cx + left, c.cy + top, c.width + left + right, c.height + top + bottom};
-    // Ideal pixel u holds the samples k u .. k u + k - 1, centred on k u + (k - 1) / 2 (see draw).
+    // Sample (i, j) of the distorted image sits at pixel ((i + 0.5) / k - 0.5, (j + 0.5) / k - 0.5); ideal
+    // pixel u holds the samples k u .. k u + k - 1, centred on k u + (k - 1) / 2 (see draw).
     distortion.x.create(k * c.height, k * c.width, CV_32F);
     distortion.y.create(k * c.height, k * c.width, CV_32F);
-    const float offset = 0.5f * (k - 1);
-    for (std::size_t n = 0; n < ideal.size(); ++n) {
-      const int row = static_cast<int>(n / (k * c.width)), col = static_cast<int>(n % (k * c.width));
-      const bool finite = std::isfinite(ideal[n].x) && std::isfinite(ideal[n].y);
-      distortion.x.at<float>(row, col) = finite ? k * (ideal[n].x + left) + offset : -1e6f;
-      distortion.y.at<float>(row, col) = finite ? k * (ideal[n].y + top) + offset : -1e6f;
+    const double offset = 0.5 * (k - 1);
+    for (int j = 0; j < k * c.height; ++j) {
+      const double gy = (j + 0.5) / k - 0.5 + 1.0;
+      const int y0 = static_cast<int>(std::floor(gy));
+      const double fy = gy - y0;
+      for (int i = 0; i < k * c.width; ++i) {
+        const double gx = (i + 0.5) / k - 0.5 + 1.0;
+        const int x0 = static_cast<int>(std::floor(gx));
+        const double fx = gx - x0;
+        const cv::Point2d& a = ideal[static_cast<std::size_t>(y0) * gw + x0];
+        const cv::Point2d& b = ideal[static_cast<std::size_t>(y0) * gw + x0 + 1];
+        const cv::Point2d& d = ideal[static_cast<std::size_t>(y0 + 1) * gw + x0];
+        const cv::Point2d& e = ideal[static_cast<std::size_t>(y0 + 1) * gw + x0 + 1];
+        const cv::Point2d p = (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * d + fx * e);
+        const bool finite = std::isfinite(p.x) && std::isfinite(p.y);
+        distortion.x.at<float>(j, i) = finite ? static_cast<float>(k * (p.x + left) + offset) : -1e6f;
+        distortion.y.at<float>(j, i) = finite ? static_cast<float>(k * (p.y + top) + offset) : -1e6f;
+      }
     }
     distortion.camera = camera;
     return distortion;
