@@ -15,3 +15,13 @@ esm_add_test(test_vision_calibration_accuracy
   LABELS accuracy)
 target_compile_definitions(test_vision_calibration_accuracy PRIVATE
   ESM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/opencv-chessboard")
+
+# The walk-through of docs/calibration.md with the command-line tools, on simulated images. Debian's
+# python3, which has numpy (a python3 earlier on PATH may not).
+find_program(ESM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ESM_DEBIAN_PYTHON)
+  add_test(NAME calibration_walkthrough_recovers_the_simulated_camera_and_eMc
+    COMMAND ${ESM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/calibrate/calibration_demo.py
+      --bin $<TARGET_FILE_DIR:esm-calibrate> --out ${CMAKE_CURRENT_BINARY_DIR}/walkthrough --views 20 --samples 12)
+  set_tests_properties(calibration_walkthrough_recovers_the_simulated_camera_and_eMc PROPERTIES LABELS accuracy)
+endif()
