@@ -11,6 +11,7 @@ target_compile_definitions(test_vision_calibration PRIVATE ESM_SCENE_DIR="${PROJ
 # chessboard photos (skipped when ../shared/data is absent), and servoing with the recovered camera.
 esm_add_test(test_vision_calibration_accuracy
   SOURCES rendered_grid_test.cpp hand_eye_simulation_test.cpp real_chessboard_test.cpp servo_round_trip_test.cpp
+    chessboard_detectors_test.cpp
   LIBS esm_vision_calibration esm_vision esm_render esm_scene esm_experiment opencv_calib3d opencv_imgcodecs
   LABELS accuracy)
 target_compile_definitions(test_vision_calibration_accuracy PRIVATE
