@@ -114,7 +114,8 @@ TEST(RealChessboard, SameAlgorithmAsOpenCvsSampleGivesTheSampleResult) {
 
 // findChessboardCornersSB finds other corners on the same photos: a lower RMS and a focal length
 // 0.9 % shorter (measured: fx 531.85 against 536.46, 5.8 of its own standard deviations), which these
-// 13 views cannot arbitrate. The bounds are 2-3x over the measured gaps.
+// 13 views cannot arbitrate (chessboard_detectors_test.cpp does, on views with a known camera). The
+// bounds are 2-3x over the measured gaps.
 TEST(RealChessboard, SectorBasedDetectorAgreesWithOpenCvsSampleWithinTwoPercent) {
   const std::vector<std::string> paths = photos();
   if (paths.empty()) GTEST_SKIP() << "OpenCV's chessboard photos are not at " << kPhotos << ": skipped";

@@ -17,11 +17,12 @@
 
 namespace esm {
 
-// On OpenCV's 13 sample photos the two give focal lengths 0.9 % apart (docs/calibration.md); classic
-// is the default because it reproduces OpenCV's calibration sample exactly.
+// On OpenCV's 13 sample photos the two give focal lengths 0.9 % apart; on ray-cast views with a known
+// camera classic's corners were nearer the truth (0.08 px RMS against 0.13 px; docs/calibration.md).
+// Classic is the default: that, and it reproduces OpenCV's calibration sample exactly.
 enum class ChessboardDetector {
   classic,       // cv::findChessboardCorners + cv::cornerSubPix, as OpenCV's calibration sample does
-  sector_based,  // cv::findChessboardCornersSB (EXHAUSTIVE | ACCURACY): lower RMS on the same photos
+  sector_based,  // cv::findChessboardCornersSB (EXHAUSTIVE | ACCURACY): lower RMS on the real photos
 };
 
 struct TargetDetectionOptions {
