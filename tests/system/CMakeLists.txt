@@ -2,18 +2,20 @@
 # kinematics and the messages in-process, without the network; end-to-end tests (label system) start
 # the real processes over real LCM, each on its own multicast port.
 esm_add_test(test_system_units
-  SOURCES controller_core_test.cpp latest_value_test.cpp messages_test.cpp camera_kinematics_test.cpp
+  SOURCES controller_core_test.cpp frame_intake_test.cpp messages_test.cpp camera_kinematics_test.cpp
   LIBS esm_controller_loop esm_sim esm_common esm_messages Threads::Threads
   LABELS unit)
 # Its own binary: it counts every allocation of the process.
 esm_add_test(test_controller_allocation
   SOURCES controller_allocation_test.cpp
-  LIBS esm_controller_loop esm_common esm_test_allocation_counter
+  LIBS esm_controller_loop esm_common esm_messages esm_test_allocation_counter
   LABELS unit)
 
 # End to end: the real processes over real LCM, each test on its own udpm port.
 add_executable(esm-log-tamper-config tamper_config.cpp)
 target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
+# A test helper, not a user tool: kept out of bin/.
+set_target_properties(esm-log-tamper-config PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(system_tests
