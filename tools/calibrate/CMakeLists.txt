@@ -10,3 +10,4 @@ target_link_libraries(esm-calibration-target PRIVATE esm_vision_calibration esm_
 
 add_executable(esm-handeye esm_handeye.cpp)
 target_link_libraries(esm-handeye PRIVATE esm_vision_calibration esm_vision esm_common esm_warnings)
+install(TARGETS esm-calibrate esm-calibration-target esm-handeye RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -28,7 +28,6 @@
 #include <opencv2/core/types.hpp>
 
 #include "esm/camera_calibration.hpp"
-#include "esm/corner_key.hpp"
 #include "esm/scene.hpp"
 
 namespace esm {
