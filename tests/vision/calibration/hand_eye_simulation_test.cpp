@@ -71,13 +71,14 @@ RigResult run_rig(const std::vector<Eigen::Isometry3d>& T_target_camera, double 
   std::printf("%s: %zu samples, rotation spread %.1f / %.1f deg\n", what, samples.size(),
               r.report.rotation_spread_deg[0], r.report.rotation_spread_deg[1]);
   for (const HandEyeSolution& s : r.report.solutions) {
+    const bool best = &s == &r.report.best_solution();
     const Eigen::Isometry3d error = true_eMc().inverse() * s.T_flange_camera;
     r.translation_error_mm.push_back((s.T_flange_camera.translation() - true_eMc().translation()).norm() * 1e3);
     r.rotation_error_deg.push_back(Eigen::AngleAxisd(error.linear()).angle() * kDeg);
-    std::printf("  %-10s error %.3f mm %.4f deg | residuals AX=XB %.4f deg %.3f mm, T_base_target %.4f deg %.3f mm\n",
+    std::printf("  %-10s error %.3f mm %.4f deg | residuals AX=XB %.4f deg %.3f mm, T_base_target %.4f deg %.4f mm%s\n",
                 std::string(describe(s.method)).c_str(), r.translation_error_mm.back(), r.rotation_error_deg.back(),
                 s.residuals.pair_rotation_deg, s.residuals.pair_translation_mm, s.residuals.target_rotation_deg,
-                s.residuals.target_translation_mm);
+                s.residuals.target_translation_mm, best ? "  (best)" : "");
   }
   for (const std::string& w : r.report.warnings) std::printf("  warning: %s\n", w.c_str());
   return r;
