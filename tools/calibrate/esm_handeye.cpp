@@ -4,6 +4,7 @@
 //                        written into a robot file.
 // Frames: see vision/calibration/include/esm/hand_eye.hpp and docs/calibration.md.
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -98,10 +99,12 @@ int collect(int argc, char** argv) {
   flags.add("max-rms", "drop a view whose pose reprojects worse than this, px", max_rms, "PX");
   flags.add("out", "samples file to write", out, "FILE");
   if (const auto exit = flags.parse(argc, argv)) return *exit;
+  if (images.empty() || camera_file.empty() || target_file.empty() || flange_file.empty() || out.empty()) {
+    std::fprintf(stderr, "esm-handeye collect: give IMAGE..., --camera, --target, --flange-poses and --out\n"
+                         "(see esm-handeye collect --help)\n");
+    return 2;
+  }
   try {
-    if (images.empty() || camera_file.empty() || target_file.empty() || flange_file.empty() || out.empty()) {
-      throw std::invalid_argument("give IMAGE..., --camera, --target, --flange-poses and --out");
-    }
     const esm::CameraCalibration camera = esm::load_camera_calibration(camera_file);
     const std::map<std::string, Eigen::Isometry3d> flange = load_flange_poses(flange_file);
     esm::TargetDetector detector(esm::load_target_file(target_file));
@@ -137,9 +140,6 @@ int collect(int argc, char** argv) {
     if (samples.empty()) throw std::invalid_argument("no sample: no image had both the target and a flange pose");
     esm::write_hand_eye_samples(out, samples);
     std::printf("wrote %zu samples to %s\n", samples.size(), out.c_str());
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "esm-handeye collect: %s\n", e.what());
-    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "esm-handeye collect: %s\n", e.what());
     return 1;
@@ -164,8 +164,17 @@ int solve(int argc, char** argv) {
             options.min_rotation_spread_deg, "DEG");
   flags.add_switch("strict", "write nothing and exit 1 when there is a warning", strict);
   if (const auto exit = flags.parse(argc, argv)) return *exit;
+  if (samples_file.empty()) {
+    std::fprintf(stderr, "esm-handeye solve: give --samples FILE\n(see esm-handeye solve --help)\n");
+    return 2;
+  }
+  if (method != "best" && method != "tsai" && method != "park" && method != "horaud" && method != "andreff" &&
+      method != "daniilidis") {
+    std::fprintf(stderr, "esm-handeye solve: --method is best, tsai, park, horaud, andreff or daniilidis, not '%s'\n",
+                 method.c_str());
+    return 2;
+  }
   try {
-    if (samples_file.empty()) throw std::invalid_argument("give --samples FILE");
     const std::vector<esm::HandEyeSample> samples = esm::load_hand_eye_samples(samples_file);
     const esm::HandEyeReport report = esm::solve_hand_eye(samples, options);
     std::printf("%zu samples; flange rotation spread %.2f deg and %.2f deg about its two best-covered axes\n",
@@ -182,8 +191,8 @@ int solve(int argc, char** argv) {
                   s.residuals.target_translation_mm, i == report.best ? "  (best)" : "");
       if (esm::describe(s.method) == method) chosen = i;
     }
-    if (method != "best" && esm::describe(report.solutions[chosen].method) != method) {
-      throw std::invalid_argument("--method is best, tsai, park, horaud, andreff or daniilidis, not '" + method + "'");
+    if (!std::isfinite(report.solutions[chosen].residuals.target_translation_mm)) {
+      throw std::invalid_argument(method + " gave no solution on these samples");
     }
     for (const std::string& w : report.warnings) std::printf("warning: %s\n", w.c_str());
     if (strict && !report.warnings.empty()) {
@@ -195,9 +204,6 @@ int solve(int argc, char** argv) {
       std::printf("wrote eMc (%s) to %s\n", std::string(esm::describe(report.solutions[chosen].method)).c_str(),
                   out.c_str());
     }
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "esm-handeye solve: %s\n", e.what());
-    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "esm-handeye solve: %s\n", e.what());
     return 1;

@@ -26,3 +26,12 @@ if(ESM_DEBIAN_PYTHON)
       --bin $<TARGET_FILE_DIR:esm-calibrate> --out ${CMAKE_CURRENT_BINARY_DIR}/walkthrough --views 20 --samples 12)
   set_tests_properties(calibration_walkthrough_recovers_the_simulated_camera_and_eMc PROPERTIES LABELS accuracy)
 endif()
+
+# The tools from the command line: help, refusals, exit statuses.
+esm_add_test(test_calibration_tools
+  SOURCES tools_test.cpp
+  LIBS esm_render esm_scene opencv_core opencv_imgcodecs
+  LABELS unit)
+target_compile_definitions(test_calibration_tools PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes"
+  ESM_BIN_DIR="$<TARGET_FILE_DIR:esm-calibrate>")
+add_dependencies(test_calibration_tools esm-calibrate esm-calibration-target esm-handeye)
