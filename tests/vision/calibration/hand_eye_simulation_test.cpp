@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -11,6 +12,7 @@
 
 #include "calibration_test_support.hpp"
 #include "esm/hand_eye.hpp"
+#include "esm/hand_eye_collector.hpp"
 
 namespace esm {
 namespace {
@@ -124,6 +126,70 @@ TEST(HandEyeSimulation, PosesThatRotateTooLittleGiveAWarning) {
     EXPECT_LT(r.report.solutions[m].residuals.target_translation_mm, 1.0);
     EXPECT_GT(r.translation_error_mm[m], 2.0);
   }
+}
+
+// The collect step on a stream, as it will run on JOINT_STATE: the arm moves between 12 places (1 s
+// each way, flange poses at 100 Hz) and holds each for 1 s, while the camera sends an image every
+// 0.25 s that arrives 30 ms after it was taken. Every image is rendered at the pose of its capture,
+// detected, and its target pose handed to the collector with its arrival time.
+TEST(HandEyeSimulation, CollectorOnAStreamRecordsOneSamplePerPlaceAndRecoversEMc) {
+  const AprilGrid grid = test::test_grid();
+  const CameraCalibration camera = test::true_camera(true);
+  RenderOptions options;
+  options.distort = true;
+  Renderer renderer(options);
+  TargetDetector detector(grid);
+  const Scene scene = aprilgrid_scene(grid, camera);
+  const std::vector<Eigen::Isometry3d> places = rig_views(12, 35.0 / kDeg, 0.6, 21);
+  // The flange pose at time t: moving from place k-1 to place k during [2k, 2k + 1), still until 2k + 2.
+  auto T_target_camera_at = [&](double t) {
+    const int k = std::min(static_cast<int>(t / 2.0), static_cast<int>(places.size()) - 1);
+    const double f = std::clamp(t - 2.0 * k, 0.0, 1.0);
+    const Eigen::Isometry3d& from = places[k == 0 ? 0 : k - 1];
+    const Eigen::Isometry3d& to = places[k];
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(from.linear()).slerp(f, Eigen::Quaterniond(to.linear())).toRotationMatrix();
+    T.translation() = (1 - f) * from.translation() + f * to.translation();
+    return T;
+  };
+  auto T_base_flange_at = [&](double t) { return true_T_base_target() * T_target_camera_at(t) * true_eMc().inverse(); };
+  HandEyeCollector collector;
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.1f);
+  int moving = 0, same_place = 0;
+  const double end = 2.0 * places.size();
+  for (int tick = 0; tick * 0.01 < end; ++tick) {
+    const double t = tick * 0.01;
+    // joint_state_t's fields: flange_position and flange_orientation (w, x, y, z).
+    const Eigen::Isometry3d T = T_base_flange_at(t);
+    const Eigen::Quaterniond q(T.linear());
+    const double position[3] = {T.translation().x(), T.translation().y(), T.translation().z()};
+    const double orientation[4] = {q.w(), q.x(), q.y(), q.z()};
+    collector.add_flange_pose(t, *flange_pose_from_joint_state(position, orientation));
+    if (tick % 25 != 3) continue;  // an image taken at t - 0.03 s arrives now
+    TargetView view = detector.detect(renderer.render(scene, T_target_camera_at(t - 0.03)), "t " + std::to_string(t));
+    if (!view.usable()) continue;
+    for (cv::Point2f& p : view.image_points) p += cv::Point2f(noise(rng), noise(rng));
+    const auto pose = estimate_target_pose(view, camera);
+    if (!pose) continue;
+    const CollectStatus status = collector.add_target_pose(t, pose->T_camera_target);
+    moving += status == CollectStatus::arm_moving;
+    same_place += status == CollectStatus::same_place;
+  }
+  std::printf("collector: %zu samples, %d images refused while the arm moved, %d at a place already sampled\n",
+              collector.samples().size(), moving, same_place);
+  EXPECT_EQ(collector.samples().size(), places.size());
+  EXPECT_GT(moving, 0);
+  EXPECT_GT(same_place, 0);
+  const HandEyeReport report = solve_hand_eye(collector.samples());
+  const HandEyeSolution& best = report.best_solution();
+  const double error_mm = (best.T_flange_camera.translation() - true_eMc().translation()).norm() * 1e3;
+  const double error_deg =
+      Eigen::AngleAxisd(Eigen::Matrix3d(true_eMc().linear().transpose() * best.T_flange_camera.linear())).angle() * kDeg;
+  std::printf("collector: eMc (%s) off by %.3f mm, %.4f deg\n", std::string(describe(best.method)).c_str(), error_mm,
+              error_deg);
+  EXPECT_LT(error_mm, 1.0);
+  EXPECT_LT(error_deg, 0.1);
 }
 
 }  // namespace
