@@ -7,6 +7,10 @@
 // fraction of the pixel it covers, as a real sensor's would. The renderer draws every tag it is given,
 // even an id listed twice, so tests can make the images a real camera could produce.
 // Bitmaps come from AprilTag's own family codes (apriltag_to_image), not from image files.
+//
+// With distort, a point lands where cv::projectPoints puts it with the scene's distortion
+// coefficients: each sample of the distorted image shows what its ray (OpenCV's undistortion of the
+// sample) meets, image corners included (tests/sim/render/distortion_test.cpp, docs/calibration.md).
 
 #include <cstdint>
 #include <memory>
