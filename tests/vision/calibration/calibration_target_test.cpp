@@ -162,6 +162,15 @@ TEST(CalibrationTarget, GridTagsNotInTheFileAreIgnoredWithANote) {
   EXPECT_NE(view.notes[0].find("tag id 0 is not in the grid"), std::string::npos);
 }
 
+// AprilTag 3.3 crashes on 2 x 2 images: such an image is a view with a problem, not a crash.
+TEST(CalibrationTarget, TinyAndEmptyImagesAreViewsWithAProblem) {
+  TargetDetector detector(make_aprilgrid(2, 2, 0.03, 0.009));
+  EXPECT_EQ(detector.detect(cv::Mat(2, 2, CV_8UC1, cv::Scalar(0)), "tiny").problem,
+            "image of 2x2 pixels: outside 16-16384 on a side");
+  EXPECT_EQ(detector.detect(cv::Mat(), "none").problem, "empty or unreadable image");
+  EXPECT_FALSE(detector.detect(cv::Mat(40, 40, CV_16SC3, cv::Scalar(0)), "odd type").usable());
+}
+
 TEST(CalibrationTarget, PdfPageHasTheTargetsTrueSize) {
   const test::ScratchDir dir("calib_pdf");
   const TargetDrawing drawing = draw_target(Chessboard{9, 6, 0.025}, 0.01);

@@ -35,6 +35,13 @@ TargetView TargetDetector::detect(const cv::Mat& image, const std::string& name)
     view.problem = "empty or unreadable image";
     return view;
   }
+  // AprilTag 3.3 crashes on 2 x 2 images and asserts a side < 32768 (docs/dependencies.md); the
+  // image messages stop at 16384 px a side, and no target fits in fewer than 16.
+  if (image.cols < 16 || image.rows < 16 || image.cols > 16384 || image.rows > 16384) {
+    view.problem = "image of " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                   " pixels: outside 16-16384 on a side";
+    return view;
+  }
   GreyImage grey = to_grey8(image);
   if (grey.grey.empty()) {
     view.problem = grey.problem;
