@@ -22,8 +22,8 @@ std::string metres(double v) {
 }  // namespace
 
 void validate(const Chessboard& board) {
-  if (board.cols < 2 || board.rows < 2) {
-    throw std::invalid_argument("chessboard: needs at least 2x2 inner corners, not " + std::to_string(board.cols) +
+  if (board.cols < 2 || board.rows < 2 || board.cols > 200 || board.rows > 200) {
+    throw std::invalid_argument("chessboard: needs 2 to 200 inner corners a side, not " + std::to_string(board.cols) +
                                 "x" + std::to_string(board.rows));
   }
   if (!(board.square > 0.0) || !std::isfinite(board.square)) {

@@ -52,8 +52,9 @@ struct AprilGrid {
 
 using CalibrationTarget = std::variant<Chessboard, AprilGrid>;
 
-// Throws std::invalid_argument naming the first bad field: a size <= 0, an id the family does not
-// have, an id listed twice, two tags that overlap (their white borders included).
+// Throws std::invalid_argument naming the first bad field: a size <= 0, a chessboard outside 2-200
+// inner corners a side, an id the family does not have, an id listed twice, two tags that overlap
+// (their white borders included).
 void validate(const Chessboard& board);
 void validate(const AprilGrid& grid);
 void validate(const CalibrationTarget& target);
