@@ -68,7 +68,9 @@ void validate(const CalibrationTarget& target) {
 }
 
 AprilGrid make_aprilgrid(int rows, int cols, double side, double gap, int first_id, const std::string& family) {
-  if (rows < 1 || cols < 1) throw std::invalid_argument("aprilgrid: rows and cols must be >= 1");
+  if (rows < 1 || cols < 1 || static_cast<long long>(rows) * cols > 10000) {
+    throw std::invalid_argument("aprilgrid: rows and cols must be >= 1, with at most 10000 tags");
+  }
   if (!(gap >= 0.0)) throw std::invalid_argument("aprilgrid: gap must be >= 0 (metres)");
   AprilGrid grid;
   grid.family = family;
