@@ -162,6 +162,18 @@ TEST(HandEyeFiles, RobotFileWithoutEMcGetsItAppendedAndANewFileHoldsOnlyIt) {
   EXPECT_TRUE(load_eMc(dir / "fresh.yaml").isApprox(kEMc, 1e-8));
 }
 
+TEST(HandEyeFiles, AnEMcWrittenAsAnOpenCvMatrixIsReplacedWhole) {
+  const test::ScratchDir dir("handeye_robot_matrix");
+  {
+    cv::FileStorage fs(dir / "robot.yaml", cv::FileStorage::WRITE);
+    fs << "name" << "ur5e" << "eMc" << cv::Mat::zeros(1, 6, CV_64F) << "speed_limit" << 0.25;
+  }
+  write_robot_file(dir / "robot.yaml", dir / "out.yaml", kEMc);
+  EXPECT_TRUE(load_eMc(dir / "out.yaml").isApprox(kEMc, 1e-8));
+  cv::FileStorage fs(dir / "out.yaml", cv::FileStorage::READ);
+  EXPECT_DOUBLE_EQ(static_cast<double>(fs["speed_limit"]), 0.25);
+}
+
 TEST(HandEyeFiles, AnUnterminatedEMcIsRefusedAndNothingIsWritten) {
   const test::ScratchDir dir("handeye_robot_bad");
   std::ofstream(dir / "robot.yaml") << "name: ur5e\neMc: [ 0, 0, 0,\n";

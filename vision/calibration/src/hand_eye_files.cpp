@@ -131,10 +131,9 @@ std::string with_eMc(const std::string& text, const Eigen::Isometry3d& T_flange_
         if (++j == lines.size()) throw std::invalid_argument("eMc: '[' without its ']'");
       }
       i = j;
-    } else if (value.find_first_not_of(" \t") == std::string::npos) {
-      // A block list: the following indented or '-' lines.
-      while (i + 1 < lines.size() && !lines[i + 1].empty() && (lines[i + 1][0] == ' ' || lines[i + 1][0] == '-')) ++i;
     }
+    // A block value (a '-' list, an !!opencv-matrix map) continues on the indented or '-' lines.
+    while (i + 1 < lines.size() && !lines[i + 1].empty() && (lines[i + 1][0] == ' ' || lines[i + 1][0] == '-')) ++i;
     out << entry << "\n";
     replaced = true;
   }
