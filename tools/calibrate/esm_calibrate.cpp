@@ -62,7 +62,8 @@ std::optional<int> parse(int argc, char** argv, Config& c) {
             "(+k3), rational (k1-k6)", c.model, "M");
   flags.add_switch("fix-aspect-ratio", "hold fx / fy at --aspect-ratio", c.calibration.fix_aspect_ratio);
   flags.add("aspect-ratio", "fx / fy with --fix-aspect-ratio", c.calibration.aspect_ratio, "R");
-  flags.add_switch("fix-principal-point", "hold (cx, cy) at the image centre", c.calibration.fix_principal_point);
+  flags.add_switch("fix-principal-point", "hold (cx, cy) at the image centre, ((width - 1) / 2, (height - 1) / 2)",
+                   c.calibration.fix_principal_point);
   flags.add("min-views", "refuse with fewer views than this", c.calibration.min_views, "N");
   flags.add("detector", "chessboard detector: classic (findChessboardCorners + cornerSubPix, as OpenCV's sample) "
             "or sb (findChessboardCornersSB)", c.detector, "D");

@@ -97,6 +97,16 @@ TEST(CameraCalibrator, FixedAspectRatioHoldsFxOverFy) {
   EXPECT_TRUE(r.camera.distortion.empty());
 }
 
+TEST(CameraCalibrator, FixedPrincipalPointIsHeldAtTheImageCentre) {
+  CalibrationOptions options;
+  options.model = DistortionModel::none;
+  options.fix_principal_point = true;
+  const CameraCalibrationResult r = calibrate_camera(exact_views(test::true_camera(false), 12), options);
+  EXPECT_DOUBLE_EQ(r.camera.pinhole.cx, 319.5);  // the truth is 322.3
+  EXPECT_DOUBLE_EQ(r.camera.pinhole.cy, 239.5);
+  EXPECT_EQ(r.intrinsics_stddev[2], 0.0);
+}
+
 TEST(CameraCalibrator, NoTargetInAnyImageIsRefused) {
   std::vector<TargetView> views(4);
   for (std::size_t i = 0; i < views.size(); ++i) {

@@ -34,7 +34,7 @@ struct CalibrationOptions {
   DistortionModel model = DistortionModel::opencv4;
   bool fix_aspect_ratio = false;     // fx / fy held at aspect_ratio (CALIB_FIX_ASPECT_RATIO)
   double aspect_ratio = 1.0;
-  bool fix_principal_point = false;  // (cx, cy) held at the image centre
+  bool fix_principal_point = false;  // (cx, cy) held at the image centre ((w - 1) / 2, (h - 1) / 2)
   int min_views = 3;                 // fewer usable views than this: refused
   int recommended_views = 10;        // fewer: a warning
   double min_tilt_deg = 20.0;        // views tilted less than this do not constrain the focal length
