@@ -194,6 +194,11 @@ int solve(int argc, char** argv) {
     if (!std::isfinite(report.solutions[chosen].residuals.target_translation_mm)) {
       throw std::invalid_argument(method + " gave no solution on these samples");
     }
+    const Eigen::Vector3d& sigma = report.translation_stddev_mm;
+    std::printf("uncertainty of %s (jackknife, one sigma): translation (%.3f, %.3f, %.3f) mm along the flange's x, y, "
+                "z; rotation %.4f deg\n",
+                std::string(esm::describe(report.best_solution().method)).c_str(), sigma.x(), sigma.y(), sigma.z(),
+                report.rotation_stddev_deg);
     for (const std::string& w : report.warnings) std::printf("warning: %s\n", w.c_str());
     if (strict && !report.warnings.empty()) {
       std::fprintf(stderr, "esm-handeye solve: warnings with --strict: nothing written\n");

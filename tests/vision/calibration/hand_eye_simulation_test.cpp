@@ -82,8 +82,19 @@ RigResult run_rig(const std::vector<Eigen::Isometry3d>& T_target_camera, double 
                 s.residuals.pair_rotation_deg, s.residuals.pair_translation_mm, s.residuals.target_rotation_deg,
                 s.residuals.target_translation_mm, best ? "  (best)" : "");
   }
+  const Eigen::Vector3d& sigma = r.report.translation_stddev_mm;
+  std::printf("  jackknife one sigma of the best: (%.3f, %.3f, %.3f) mm, %.4f deg\n", sigma.x(), sigma.y(), sigma.z(),
+              r.report.rotation_stddev_deg);
   for (const std::string& w : r.report.warnings) std::printf("  warning: %s\n", w.c_str());
   return r;
+}
+
+// The jackknife's one sigma predicts the best method's real error: measured at 1.3, 1.1 and 1.2 sigma
+// (translation) and 1.3, 1.2 and 1.7 sigma (rotation) in the three cases below.
+void expect_error_within_three_sigma(const RigResult& r) {
+  const std::size_t best = r.report.best;
+  EXPECT_LT(r.translation_error_mm[best], 3.0 * r.report.translation_stddev_mm.norm());
+  EXPECT_LT(r.rotation_error_deg[best], 3.0 * r.report.rotation_stddev_deg);
 }
 
 bool warns_about_rotation(const HandEyeReport& report) {
@@ -101,6 +112,7 @@ TEST(HandEyeSimulation, RecoversEMcWithinAMillimetreAndATenthOfADegreeAtATenthOf
   const std::size_t best = r.report.best;
   EXPECT_LT(r.translation_error_mm[best], 1.0);
   EXPECT_LT(r.rotation_error_deg[best], 0.1);
+  expect_error_within_three_sigma(r);
   // Every method, not only the best, lands within the bounds on well-spread poses.
   for (std::size_t m = 0; m < r.report.solutions.size(); ++m) {
     EXPECT_LT(r.translation_error_mm[m], 1.0) << describe(r.report.solutions[m].method);
@@ -114,12 +126,16 @@ TEST(HandEyeSimulation, HalfAPixelOfNoiseStaysWithinAFewMillimetres) {
   EXPECT_FALSE(warns_about_rotation(r.report));
   EXPECT_LT(r.translation_error_mm[r.report.best], 2.0);
   EXPECT_LT(r.rotation_error_deg[r.report.best], 0.2);
+  expect_error_within_three_sigma(r);
 }
 
 TEST(HandEyeSimulation, PosesThatRotateTooLittleGiveAWarning) {
   const RigResult r = run_rig(rig_views(15, 2.0 / kDeg, 0.02, 21), 0.1, "flange rotating by 2 deg at most");
   EXPECT_TRUE(warns_about_rotation(r.report));
   EXPECT_LT(r.report.rotation_spread_deg[1], 5.0);
+  // The jackknife sees it too: its sigma grows to millimetres (measured 3.7 mm).
+  expect_error_within_three_sigma(r);
+  EXPECT_GT(r.report.translation_stddev_mm.norm(), 1.0);
   // Why a warning and not the residuals: they stay below a millimetre (measured 0.16-0.77 mm) while
   // every method misses eMc by millimetres (measured 4.3-9.9 mm).
   for (std::size_t m = 0; m < r.report.solutions.size(); ++m) {

@@ -60,6 +60,9 @@ TEST(HandEye, EveryMethodFindsAnExactEMc) {
     EXPECT_LT(s.residuals.target_translation_mm, 1e-3);
   }
   EXPECT_FALSE(warns_about_rotation(report));
+  // Exact samples: every sample left out gives the same answer.
+  EXPECT_LT(report.translation_stddev_mm.norm(), 1e-3);
+  EXPECT_LT(report.rotation_stddev_deg, 1e-4);
 }
 
 TEST(HandEye, ResidualsOfAWrongEMcShowItsError) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace esm {
@@ -57,6 +58,44 @@ cv::Mat to_cv(const Eigen::Matrix3d& R) {
 }
 
 cv::Mat to_cv(const Eigen::Vector3d& t) { return (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z()); }
+
+struct OpenCvPoses {
+  std::vector<cv::Mat> R_base_flange, t_base_flange, R_camera_target, t_camera_target;
+};
+
+// nullopt when OpenCV throws (degenerate motions) or gives a non-finite answer.
+std::optional<Eigen::Isometry3d> calibrate(const OpenCvPoses& p, HandEyeMethod method, std::string* problem = nullptr) {
+  cv::Mat R, t;
+  try {
+    cv::calibrateHandEye(p.R_base_flange, p.t_base_flange, p.R_camera_target, p.t_camera_target, R, t,
+                         opencv_method(method));
+  } catch (const cv::Exception& e) {
+    if (problem) *problem = e.err;
+    return std::nullopt;
+  }
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) X.linear()(i, j) = R.at<double>(i, j);
+    X.translation()(i) = t.at<double>(i);
+  }
+  if (!X.matrix().allFinite()) {
+    if (problem) *problem = "no finite solution";
+    return std::nullopt;
+  }
+  return X;
+}
+
+OpenCvPoses without(const OpenCvPoses& p, std::size_t left_out) {
+  OpenCvPoses q;
+  for (std::size_t i = 0; i < p.R_base_flange.size(); ++i) {
+    if (i == left_out) continue;
+    q.R_base_flange.push_back(p.R_base_flange[i]);
+    q.t_base_flange.push_back(p.t_base_flange[i]);
+    q.R_camera_target.push_back(p.R_camera_target[i]);
+    q.t_camera_target.push_back(p.t_camera_target[i]);
+  }
+  return q;
+}
 
 }  // namespace
 
@@ -110,15 +149,15 @@ HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const Ha
     throw std::invalid_argument("hand-eye: too few samples: at least 3 pose pairs are needed (with rotations about "
                                 "two different axes), got " + std::to_string(samples.size()));
   }
-  std::vector<cv::Mat> R_base_flange, t_base_flange, R_camera_target, t_camera_target;
+  OpenCvPoses poses;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const std::string name = "hand-eye: sample " + std::to_string(i);
     check_rigid(samples[i].T_base_flange, name + ": T_base_flange");
     check_rigid(samples[i].T_camera_target, name + ": T_camera_target");
-    R_base_flange.push_back(to_cv(Eigen::Matrix3d(samples[i].T_base_flange.linear())));
-    t_base_flange.push_back(to_cv(Eigen::Vector3d(samples[i].T_base_flange.translation())));
-    R_camera_target.push_back(to_cv(Eigen::Matrix3d(samples[i].T_camera_target.linear())));
-    t_camera_target.push_back(to_cv(Eigen::Vector3d(samples[i].T_camera_target.translation())));
+    poses.R_base_flange.push_back(to_cv(Eigen::Matrix3d(samples[i].T_base_flange.linear())));
+    poses.t_base_flange.push_back(to_cv(Eigen::Vector3d(samples[i].T_base_flange.translation())));
+    poses.R_camera_target.push_back(to_cv(Eigen::Matrix3d(samples[i].T_camera_target.linear())));
+    poses.t_camera_target.push_back(to_cv(Eigen::Vector3d(samples[i].T_camera_target.translation())));
   }
   HandEyeReport report;
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
@@ -138,30 +177,17 @@ HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const Ha
   report.rotation_spread_deg[1] = std::sqrt(lambda(1)) * kDeg;
 
   for (HandEyeMethod method : kHandEyeMethods) {
-    cv::Mat R, t;
     HandEyeSolution s;
     s.method = method;
-    try {
-      cv::calibrateHandEye(R_base_flange, t_base_flange, R_camera_target, t_camera_target, R, t, opencv_method(method));
-    } catch (const cv::Exception& e) {
+    std::string problem;
+    if (const auto X = calibrate(poses, method, &problem)) {
+      s.T_flange_camera = *X;
+      s.residuals = hand_eye_residuals(samples, s.T_flange_camera);
+    } else {
       // Degenerate motions make some methods fail outright (Andreff's rotation cannot be normalised).
-      report.warnings.push_back(std::string(describe(method)) + " failed on these samples (" + e.err + ")");
+      report.warnings.push_back(std::string(describe(method)) + " failed on these samples (" + problem + ")");
       s.T_flange_camera.matrix().setConstant(NAN);
       s.residuals = {INFINITY, INFINITY, INFINITY, INFINITY};
-      report.solutions.push_back(s);
-      continue;
-    }
-    Eigen::Matrix3d R_eigen;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) R_eigen(i, j) = R.at<double>(i, j);
-    }
-    s.T_flange_camera.linear() = R_eigen;
-    s.T_flange_camera.translation() = Eigen::Vector3d(t.at<double>(0), t.at<double>(1), t.at<double>(2));
-    if (!s.T_flange_camera.matrix().allFinite()) {
-      report.warnings.push_back(std::string(describe(method)) + " gave no finite solution");
-      s.residuals = {INFINITY, INFINITY, INFINITY, INFINITY};
-    } else {
-      s.residuals = hand_eye_residuals(samples, s.T_flange_camera);
     }
     report.solutions.push_back(s);
   }
@@ -173,6 +199,30 @@ HandEyeReport solve_hand_eye(const std::vector<HandEyeSample>& samples, const Ha
   }
   if (!std::isfinite(report.solutions[report.best].residuals.target_translation_mm)) {
     throw std::invalid_argument("hand-eye: no method gave a solution on these samples (" + report.warnings.front() + ")");
+  }
+  if (samples.size() >= 4) {
+    const HandEyeSolution& best = report.best_solution();
+    const double n = static_cast<double>(samples.size());
+    std::vector<Eigen::Isometry3d> left_out;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (const auto X = calibrate(without(poses, i), best.method)) left_out.push_back(*X);
+    }
+    if (left_out.size() == samples.size()) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Eigen::Isometry3d& X : left_out) mean += X.translation() / n;
+      Eigen::Vector3d squared = Eigen::Vector3d::Zero();
+      double angles = 0.0;
+      for (const Eigen::Isometry3d& X : left_out) {
+        // Along the flange's axes, so that the figure says which direction is poorly determined.
+        squared += ((X.translation() - mean) * 1e3).cwiseAbs2();
+        angles += std::pow(angle_deg(best.T_flange_camera.linear().transpose() * X.linear()), 2);
+      }
+      report.translation_stddev_mm = ((n - 1.0) / n * squared).cwiseSqrt();
+      report.rotation_stddev_deg = std::sqrt((n - 1.0) / n * angles);
+    } else {
+      report.warnings.push_back(std::string(describe(best.method)) +
+                                " failed with a sample left out: its uncertainty is unknown");
+    }
   }
   if (report.rotation_spread_deg[1] < options.min_rotation_spread_deg) {
     char text[400];

@@ -70,6 +70,11 @@ struct HandEyeReport {
   // second-best-covered axes (square roots of the two largest eigenvalues of the mean r r^T over
   // all pairs, r the rotation vector of A). Two axes must be covered.
   double rotation_spread_deg[2] = {0.0, 0.0};
+  // The best method's uncertainty, by the jackknife: solved again with each sample left out, the
+  // spread of those answers scaled by (n - 1) / n. One standard deviation of eMc's translation along
+  // each flange axis (mm) and of its rotation (deg); 0 with fewer than 4 samples.
+  Eigen::Vector3d translation_stddev_mm = Eigen::Vector3d::Zero();
+  double rotation_stddev_deg = 0.0;
   std::vector<std::string> warnings;
 
   const HandEyeSolution& best_solution() const { return solutions[best]; }
