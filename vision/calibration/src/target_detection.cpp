@@ -62,8 +62,8 @@ double grey_at(const cv::Mat& grey, const cv::Point2f& p) {
 // The detectors may report the corners starting from either end of the board. The target frame
 // (calibration_target.hpp) starts at the corner whose outward diagonal square is black (square (0, 0)),
 // its neighbour along the first row being white: from the far end, the two colours swap. This fixes
-// boards whose corner squares differ (9 x 6 inner corners: 10 x 7 squares); a board with an even number
-// of squares both ways looks the same turned half-way round, and stays ambiguous.
+// boards whose opposite corner squares differ (one odd and one even number of squares: 9 x 6 inner
+// corners, 10 x 7 squares); any other board looks the same turned half-way round, and stays ambiguous.
 bool is_turned_half_way(const cv::Mat& grey, const std::vector<cv::Point2f>& corners, int cols) {
   const cv::Point2f p0 = corners[0], along = corners[1] - p0, down = corners[static_cast<std::size_t>(cols)] - p0;
   const cv::Point2f diagonal = p0 - 0.5f * along - 0.5f * down;
