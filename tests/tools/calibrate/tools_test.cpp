@@ -11,7 +11,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "../vision_test_support.hpp"
+#include "../../vision/vision_test_support.hpp"
 
 namespace esm {
 namespace {
