@@ -1,0 +1,212 @@
+// Hand-eye calibration on a simulated eye-in-hand rig with a known eMc: flange poses around a fixed
+// AprilGrid, the images rendered and detected, corner noise added, the target's pose from
+// cv::solvePnP, then every cv::calibrateHandEye method.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "calibration_test_support.hpp"
+#include "esm/hand_eye.hpp"
+#include "esm/hand_eye_collector.hpp"
+
+namespace esm {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+Eigen::Isometry3d true_eMc() {
+  Vector6d v;
+  v << 0.032, -0.051, 0.084, 0.10, -0.20, 0.15;  // T_flange_camera: a camera offset and turned on the flange
+  return pose_from_vector(v);
+}
+
+Eigen::Isometry3d true_T_base_target() {
+  Vector6d v;
+  v << 0.55, -0.10, 0.02, 3.0, 0.1, 0.05;  // the grid on the table, facing up at the arm
+  return pose_from_vector(v);
+}
+
+// Camera poses in the target frame: looking at the grid's centre from 0.35-0.5 m, tilted by up to
+// max_tilt about random axes and rolled by up to max_roll.
+std::vector<Eigen::Isometry3d> rig_views(int count, double max_tilt, double max_roll, unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const Eigen::Vector3d centre = test::grid_centre(test::test_grid());
+  std::vector<Eigen::Isometry3d> views;
+  for (int i = 0; i < count; ++i) {
+    views.push_back(test::view_pose(centre, uniform(0.35, 0.5), uniform(0.3, 1.0) * max_tilt,
+                                    uniform(0.0, 2 * std::numbers::pi), uniform(-max_roll, max_roll), 0.0, 0.0));
+  }
+  return views;
+}
+
+struct RigResult {
+  HandEyeReport report;
+  std::vector<double> translation_error_mm, rotation_error_deg;  // per method
+};
+
+RigResult run_rig(const std::vector<Eigen::Isometry3d>& T_target_camera, double corner_noise_px, const char* what) {
+  const AprilGrid grid = test::test_grid();
+  const CameraCalibration camera = test::true_camera(true);
+  RenderOptions render;
+  render.distort = true;
+  const std::vector<TargetView> views = test::rendered_views(grid, camera, T_target_camera, render);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(corner_noise_px));
+  std::vector<HandEyeSample> samples;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    TargetView view = views[i];
+    if (!view.usable()) continue;
+    for (cv::Point2f& p : view.image_points) p += cv::Point2f(noise(rng), noise(rng));
+    const auto pose = estimate_target_pose(view, camera);
+    if (!pose) continue;
+    const Eigen::Isometry3d T_base_camera = true_T_base_target() * T_target_camera[i];
+    samples.push_back({T_base_camera * true_eMc().inverse(), pose->T_camera_target});
+  }
+  RigResult r;
+  r.report = solve_hand_eye(samples);
+  std::printf("%s: %zu samples, rotation spread %.1f / %.1f deg\n", what, samples.size(),
+              r.report.rotation_spread_deg[0], r.report.rotation_spread_deg[1]);
+  for (const HandEyeSolution& s : r.report.solutions) {
+    const bool best = &s == &r.report.best_solution();
+    const Eigen::Isometry3d error = true_eMc().inverse() * s.T_flange_camera;
+    r.translation_error_mm.push_back((s.T_flange_camera.translation() - true_eMc().translation()).norm() * 1e3);
+    r.rotation_error_deg.push_back(Eigen::AngleAxisd(error.linear()).angle() * kDeg);
+    std::printf("  %-10s error %.3f mm %.4f deg | residuals AX=XB %.4f deg %.3f mm, T_base_target %.4f deg %.4f mm%s\n",
+                std::string(describe(s.method)).c_str(), r.translation_error_mm.back(), r.rotation_error_deg.back(),
+                s.residuals.pair_rotation_deg, s.residuals.pair_translation_mm, s.residuals.target_rotation_deg,
+                s.residuals.target_translation_mm, best ? "  (best)" : "");
+  }
+  const Eigen::Vector3d& sigma = r.report.translation_stddev_mm;
+  std::printf("  jackknife one sigma of the best: (%.3f, %.3f, %.3f) mm, %.4f deg\n", sigma.x(), sigma.y(), sigma.z(),
+              r.report.rotation_stddev_deg);
+  for (const std::string& w : r.report.warnings) std::printf("  warning: %s\n", w.c_str());
+  return r;
+}
+
+// The jackknife's one sigma predicts the best method's real error: measured at 1.3, 1.1 and 1.2 sigma
+// (translation) and 1.3, 1.2 and 1.7 sigma (rotation) in the three cases below.
+void expect_error_within_three_sigma(const RigResult& r) {
+  const std::size_t best = r.report.best;
+  EXPECT_LT(r.translation_error_mm[best], 3.0 * r.report.translation_stddev_mm.norm());
+  EXPECT_LT(r.rotation_error_deg[best], 3.0 * r.report.rotation_stddev_deg);
+}
+
+bool warns_about_rotation(const HandEyeReport& report) {
+  for (const std::string& w : report.warnings) {
+    if (w.find("rotates too little") != std::string::npos) return true;
+  }
+  return false;
+}
+
+// Measured: 0.16-0.19 mm and 0.013 deg for every method.
+TEST(HandEyeSimulation, RecoversEMcWithinAMillimetreAndATenthOfADegreeAtATenthOfAPixel) {
+  const RigResult r = run_rig(rig_views(15, 35.0 / kDeg, 0.6, 21), 0.1, "0.1 px corner noise");
+  ASSERT_EQ(r.report.solutions.size(), 5u);
+  EXPECT_FALSE(warns_about_rotation(r.report));
+  const std::size_t best = r.report.best;
+  EXPECT_LT(r.translation_error_mm[best], 1.0);
+  EXPECT_LT(r.rotation_error_deg[best], 0.1);
+  expect_error_within_three_sigma(r);
+  // Every method, not only the best, lands within the bounds on well-spread poses.
+  for (std::size_t m = 0; m < r.report.solutions.size(); ++m) {
+    EXPECT_LT(r.translation_error_mm[m], 1.0) << describe(r.report.solutions[m].method);
+    EXPECT_LT(r.rotation_error_deg[m], 0.1) << describe(r.report.solutions[m].method);
+  }
+}
+
+TEST(HandEyeSimulation, HalfAPixelOfNoiseStaysWithinAFewMillimetres) {
+  const RigResult r = run_rig(rig_views(15, 35.0 / kDeg, 0.6, 21), 0.5, "0.5 px corner noise");
+  // Measured: 0.72 mm and 0.062 deg for the best method.
+  EXPECT_FALSE(warns_about_rotation(r.report));
+  EXPECT_LT(r.translation_error_mm[r.report.best], 2.0);
+  EXPECT_LT(r.rotation_error_deg[r.report.best], 0.2);
+  expect_error_within_three_sigma(r);
+}
+
+TEST(HandEyeSimulation, PosesThatRotateTooLittleGiveAWarning) {
+  const RigResult r = run_rig(rig_views(15, 2.0 / kDeg, 0.02, 21), 0.1, "flange rotating by 2 deg at most");
+  EXPECT_TRUE(warns_about_rotation(r.report));
+  EXPECT_LT(r.report.rotation_spread_deg[1], 5.0);
+  // The jackknife sees it too: its sigma grows to millimetres (measured 3.7 mm).
+  expect_error_within_three_sigma(r);
+  EXPECT_GT(r.report.translation_stddev_mm.norm(), 1.0);
+  // Why a warning and not the residuals: they stay below a millimetre (measured 0.16-0.77 mm) while
+  // every method misses eMc by millimetres (measured 4.3-9.9 mm).
+  for (std::size_t m = 0; m < r.report.solutions.size(); ++m) {
+    EXPECT_LT(r.report.solutions[m].residuals.target_translation_mm, 1.0);
+    EXPECT_GT(r.translation_error_mm[m], 2.0);
+  }
+}
+
+// The collect step on a stream, as it will run on JOINT_STATE: the arm moves between 12 places (1 s
+// each way, flange poses at 100 Hz) and holds each for 1 s, while the camera sends an image every
+// 0.25 s that arrives 30 ms after it was taken. Every image is rendered at the pose of its capture,
+// detected, and its target pose handed to the collector with its arrival time.
+TEST(HandEyeSimulation, CollectorOnAStreamRecordsOneSamplePerPlaceAndRecoversEMc) {
+  const AprilGrid grid = test::test_grid();
+  const CameraCalibration camera = test::true_camera(true);
+  RenderOptions options;
+  options.distort = true;
+  Renderer renderer(options);
+  TargetDetector detector(grid);
+  const Scene scene = aprilgrid_scene(grid, camera);
+  const std::vector<Eigen::Isometry3d> places = rig_views(12, 35.0 / kDeg, 0.6, 21);
+  // The flange pose at time t: moving from place k-1 to place k during [2k, 2k + 1), still until 2k + 2.
+  auto T_target_camera_at = [&](double t) {
+    const int k = std::min(static_cast<int>(t / 2.0), static_cast<int>(places.size()) - 1);
+    const double f = std::clamp(t - 2.0 * k, 0.0, 1.0);
+    const Eigen::Isometry3d& from = places[k == 0 ? 0 : k - 1];
+    const Eigen::Isometry3d& to = places[k];
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(from.linear()).slerp(f, Eigen::Quaterniond(to.linear())).toRotationMatrix();
+    T.translation() = (1 - f) * from.translation() + f * to.translation();
+    return T;
+  };
+  auto T_base_flange_at = [&](double t) { return true_T_base_target() * T_target_camera_at(t) * true_eMc().inverse(); };
+  HandEyeCollector collector;
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.1f);
+  int moving = 0, same_place = 0;
+  const double end = 2.0 * places.size();
+  for (int tick = 0; tick * 0.01 < end; ++tick) {
+    const double t = tick * 0.01;
+    // joint_state_t's fields: flange_position and flange_orientation (w, x, y, z).
+    const Eigen::Isometry3d T = T_base_flange_at(t);
+    const Eigen::Quaterniond q(T.linear());
+    const double position[3] = {T.translation().x(), T.translation().y(), T.translation().z()};
+    const double orientation[4] = {q.w(), q.x(), q.y(), q.z()};
+    collector.add_flange_pose(t, *flange_pose_from_joint_state(position, orientation));
+    if (tick % 25 != 3) continue;  // an image taken at t - 0.03 s arrives now
+    TargetView view = detector.detect(renderer.render(scene, T_target_camera_at(t - 0.03)), "t " + std::to_string(t));
+    if (!view.usable()) continue;
+    for (cv::Point2f& p : view.image_points) p += cv::Point2f(noise(rng), noise(rng));
+    const auto pose = estimate_target_pose(view, camera);
+    if (!pose) continue;
+    const CollectStatus status = collector.add_target_pose(t, pose->T_camera_target);
+    moving += status == CollectStatus::arm_moving;
+    same_place += status == CollectStatus::same_place;
+  }
+  std::printf("collector: %zu samples, %d images refused while the arm moved, %d at a place already sampled\n",
+              collector.samples().size(), moving, same_place);
+  EXPECT_EQ(collector.samples().size(), places.size());
+  EXPECT_GT(moving, 0);
+  EXPECT_GT(same_place, 0);
+  const HandEyeReport report = solve_hand_eye(collector.samples());
+  const HandEyeSolution& best = report.best_solution();
+  const double error_mm = (best.T_flange_camera.translation() - true_eMc().translation()).norm() * 1e3;
+  const double error_deg =
+      Eigen::AngleAxisd(Eigen::Matrix3d(true_eMc().linear().transpose() * best.T_flange_camera.linear())).angle() * kDeg;
+  std::printf("collector: eMc (%s) off by %.3f mm, %.4f deg\n", std::string(describe(best.method)).c_str(), error_mm,
+              error_deg);
+  EXPECT_LT(error_mm, 1.0);
+  EXPECT_LT(error_deg, 0.1);
+}
+
+}  // namespace
+}  // namespace esm
