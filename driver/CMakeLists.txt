@@ -3,6 +3,7 @@
 # limits. Pure and clock-free (the caller passes its monotonic time), so it is tested in-process.
 add_library(esm_driver
   src/command_gate.cpp
+  src/motion_condition.cpp
   src/twist_rate_limiter.cpp)
 target_include_directories(esm_driver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(esm_driver PUBLIC esm_math esm_common PRIVATE esm_warnings)

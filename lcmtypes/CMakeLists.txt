@@ -4,7 +4,8 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_program(LCM_GEN lcm-gen REQUIRED)
 
 set(ESM_LCM_TYPES
-  feature_point_t features_t twist_t camera_pose_t image_t controller_status_t controller_config_t)
+  feature_point_t features_t twist_t camera_pose_t image_t controller_status_t controller_config_t
+  joint_state_t driver_command_t driver_status_t)
 
 set(lcm_files "")
 set(cpp_headers "")

@@ -9,7 +9,7 @@ endfunction()
 add_subdirectory(support)
 
 # One folder per area; each owns its CMakeLists.txt.
-foreach(dir math control experiments domain vision system driver sim)
+foreach(dir math control experiments domain vision system driver messages sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

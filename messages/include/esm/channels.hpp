@@ -12,5 +12,8 @@ inline constexpr std::string_view kCameraPose = "CAMERA_POSE";              // r
 inline constexpr std::string_view kImage = "IMAGE";                         // camera -> vision, and logs
 inline constexpr std::string_view kControllerStatus = "CONTROLLER_STATUS";  // controller -> monitors
 inline constexpr std::string_view kControllerConfig = "CONTROLLER_CONFIG";  // controller -> logs (replay)
+inline constexpr std::string_view kJointState = "JOINT_STATE";              // arm driver -> monitors, calibration
+inline constexpr std::string_view kDriverCommand = "DRIVER_COMMAND";        // tools, launch -> robot driver
+inline constexpr std::string_view kDriverStatus = "DRIVER_STATUS";          // robot driver -> controller, monitors
 
 }  // namespace esm::channel

@@ -1,0 +1,63 @@
+#pragma once
+// The codecs of the driver's messages (twist_t as a driver reads it, driver_command_t,
+// driver_status_t, joint_state_t) and their safe decoding: a packet's layout is checked against its
+// length (WireCheck) before LCM's generated decode runs, and no exception leaves these functions.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include <Eigen/Geometry>
+
+#include "esm/command_gate.hpp"
+#include "esm/driver_command_t.hpp"
+#include "esm/driver_status_t.hpp"
+#include "esm/joint_state_t.hpp"
+#include "esm/motion_condition.hpp"
+#include "esm/twist_t.hpp"
+
+namespace esm {
+
+// Arms with more joints than this are not arms but a corrupt packet.
+inline constexpr int kMaxJoints = 16;
+
+enum class DecodeProblem : std::int8_t {
+  none = 0,
+  malformed = 1,   // the layout (string lengths, array counts) does not match the packet's length
+  wrong_type = 2,  // LCM's decode refused it (another type's hash, or a count that contradicts itself)
+  exception = 3,   // LCM's decode threw
+};
+std::string_view describe(DecodeProblem problem);
+
+DecodeProblem decode(const void* data, std::size_t size, twist_t& out);
+DecodeProblem decode(const void* data, std::size_t size, driver_command_t& out);
+DecodeProblem decode(const void* data, std::size_t size, driver_status_t& out);
+DecodeProblem decode(const void* data, std::size_t size, joint_state_t& out);
+
+TwistCommand twist_command(const twist_t& msg);
+
+// The command a message carries; nullopt for an unknown command code.
+std::optional<DriverCommand> driver_command(const driver_command_t& msg);
+driver_command_t driver_command_message(DriverCommand command, std::int64_t controller_id, std::int64_t utime,
+                                        std::int64_t seq, std::string_view sender);
+
+// One arm's joint state and what limits it, as joint_state_t carries it.
+struct ArmReport {
+  std::span<const double> position;  // rad
+  std::span<const double> velocity;  // rad/s
+  Eigen::Isometry3d T_base_flange = Eigen::Isometry3d::Identity();
+  MotionCondition condition = MotionCondition::none;
+  int limiting_joint = -1;
+  double condition_number = 1.0;
+  double speed_scale = 1.0;
+};
+void fill_joint_state(const ArmReport& report, std::int64_t utime, std::int64_t seq, joint_state_t& out);
+
+// The gate's state and counters, with the arm's condition (MotionCondition::none and -1 for a driver
+// without joints) and the packets that did not decode. out.driver is the caller's.
+void fill_driver_status(const CommandGate& gate, MotionCondition condition, int limiting_joint,
+                        std::int64_t refused_malformed, std::int64_t utime, std::int64_t seq, driver_status_t& out);
+
+}  // namespace esm

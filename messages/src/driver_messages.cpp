@@ -1,0 +1,174 @@
+#include "esm/driver_messages.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "esm/wire_check.hpp"
+
+namespace esm {
+
+// The C++ enums are the messages' constants: a change on either side fails here.
+static_assert(static_cast<int>(GateState::disarmed) == driver_status_t::STATE_DISARMED);
+static_assert(static_cast<int>(GateState::armed) == driver_status_t::STATE_ARMED);
+static_assert(static_cast<int>(GateState::following) == driver_status_t::STATE_FOLLOWING);
+static_assert(static_cast<int>(GateState::watchdog) == driver_status_t::STATE_WATCHDOG);
+static_assert(static_cast<int>(GateState::stopped) == driver_status_t::STATE_STOPPED);
+static_assert(static_cast<int>(DriverCommand::arm) == driver_command_t::COMMAND_ARM);
+static_assert(static_cast<int>(DriverCommand::disarm) == driver_command_t::COMMAND_DISARM);
+static_assert(static_cast<int>(DriverCommand::stop) == driver_command_t::COMMAND_STOP);
+static_assert(static_cast<int>(MotionCondition::none) == joint_state_t::CONDITION_NONE);
+static_assert(static_cast<int>(MotionCondition::velocity_limit) == joint_state_t::CONDITION_VELOCITY_LIMIT);
+static_assert(static_cast<int>(MotionCondition::joint_limit_slowing) == joint_state_t::CONDITION_JOINT_LIMIT_SLOWING);
+static_assert(static_cast<int>(MotionCondition::joint_limit_stopped) == joint_state_t::CONDITION_JOINT_LIMIT_STOPPED);
+static_assert(static_cast<int>(MotionCondition::singularity_slowing) == joint_state_t::CONDITION_SINGULARITY_SLOWING);
+static_assert(static_cast<int>(MotionCondition::singularity_stopped) == joint_state_t::CONDITION_SINGULARITY_STOPPED);
+
+namespace {
+
+constexpr std::size_t kHash = 8;
+
+template <typename Message>
+DecodeProblem checked_decode(bool layout_ok, const void* data, std::size_t size, Message& out) {
+  if (!layout_ok) return DecodeProblem::malformed;
+  try {
+    return out.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size) ? DecodeProblem::none
+                                                                                 : DecodeProblem::wrong_type;
+  } catch (const std::exception&) {
+    return DecodeProblem::exception;
+  }
+}
+
+constexpr bool fits_int(std::size_t size) { return size < (1u << 30); }
+
+}  // namespace
+
+std::string_view describe(DecodeProblem problem) {
+  switch (problem) {
+    case DecodeProblem::none: return "decoded";
+    case DecodeProblem::malformed: return "malformed: the layout does not match the packet's length";
+    case DecodeProblem::wrong_type: return "not this message type (hash or counts)";
+    case DecodeProblem::exception: return "the decoder threw";
+  }
+  return "unknown decode problem";
+}
+
+DecodeProblem decode(const void* data, std::size_t size, twist_t& out) {
+  WireCheck w(data, size);
+  // hash, utime, seq, controller_id, features_seq, features_utime, v, omega; law; status.
+  w.skip(kHash + 5 * 8 + 6 * 8).string().skip(1);
+  return checked_decode(fits_int(size) && w.exact(), data, size, out);
+}
+
+DecodeProblem decode(const void* data, std::size_t size, driver_command_t& out) {
+  WireCheck w(data, size);
+  w.skip(kHash + 8 + 8 + 1 + 8).string();  // hash, utime, seq, command, controller_id; sender
+  return checked_decode(fits_int(size) && w.exact(), data, size, out);
+}
+
+DecodeProblem decode(const void* data, std::size_t size, driver_status_t& out) {
+  WireCheck w(data, size);
+  // hash, utime, seq; driver; state, armed, stopped, watchdog, armed_for, commander_id, v, omega,
+  // watchdog_timeout, 12 counters, condition, limiting_joint; message.
+  w.skip(kHash + 8 + 8).string().skip(4 + 8 + 8 + 24 + 24 + 8 + 12 * 8 + 1 + 4).string();
+  return checked_decode(fits_int(size) && w.exact(), data, size, out);
+}
+
+DecodeProblem decode(const void* data, std::size_t size, joint_state_t& out) {
+  WireCheck w(data, size);
+  w.skip(kHash + 8 + 8);
+  const std::int32_t n = w.count(kMaxJoints);
+  // position[n], velocity[n], flange_position, flange_orientation, condition, limiting_joint,
+  // condition_number, speed_scale.
+  w.skip(2 * 8 * static_cast<std::size_t>(n) + 24 + 32 + 1 + 4 + 8 + 8);
+  return checked_decode(fits_int(size) && w.exact(), data, size, out);
+}
+
+TwistCommand twist_command(const twist_t& msg) {
+  TwistCommand c;
+  c.controller_id = msg.controller_id;
+  c.seq = msg.seq;
+  c.twist << msg.v[0], msg.v[1], msg.v[2], msg.omega[0], msg.omega[1], msg.omega[2];
+  return c;
+}
+
+std::optional<DriverCommand> driver_command(const driver_command_t& msg) {
+  switch (msg.command) {
+    case driver_command_t::COMMAND_ARM: return DriverCommand::arm;
+    case driver_command_t::COMMAND_DISARM: return DriverCommand::disarm;
+    case driver_command_t::COMMAND_STOP: return DriverCommand::stop;
+    default: return std::nullopt;
+  }
+}
+
+driver_command_t driver_command_message(DriverCommand command, std::int64_t controller_id, std::int64_t utime,
+                                        std::int64_t seq, std::string_view sender) {
+  driver_command_t m{};
+  m.utime = utime;
+  m.seq = seq;
+  m.command = static_cast<std::int8_t>(command);
+  m.controller_id = controller_id;
+  m.sender.assign(sender.data(), sender.size());
+  return m;
+}
+
+void fill_joint_state(const ArmReport& r, std::int64_t utime, std::int64_t seq, joint_state_t& out) {
+  out.utime = utime;
+  out.seq = seq;
+  out.n = static_cast<std::int32_t>(r.position.size());
+  out.position.assign(r.position.begin(), r.position.end());
+  out.velocity.assign(r.velocity.begin(), r.velocity.end());
+  const Eigen::Vector3d p = r.T_base_flange.translation();
+  const Eigen::Quaterniond q(r.T_base_flange.rotation());
+  for (int i = 0; i < 3; ++i) out.flange_position[i] = p(i);
+  out.flange_orientation[0] = q.w();
+  out.flange_orientation[1] = q.x();
+  out.flange_orientation[2] = q.y();
+  out.flange_orientation[3] = q.z();
+  out.condition = static_cast<std::int8_t>(r.condition);
+  out.limiting_joint = r.limiting_joint;
+  out.condition_number = r.condition_number;
+  out.speed_scale = r.speed_scale;
+}
+
+void fill_driver_status(const CommandGate& gate, MotionCondition condition, int limiting_joint,
+                        std::int64_t refused_malformed, std::int64_t utime, std::int64_t seq, driver_status_t& out) {
+  const GateCounters& c = gate.counters();
+  out.utime = utime;
+  out.seq = seq;
+  out.state = static_cast<std::int8_t>(gate.state());
+  out.armed = gate.armed();
+  out.stopped = gate.state() == GateState::stopped;
+  out.watchdog = gate.state() == GateState::watchdog;
+  out.armed_for = gate.armed_for();
+  out.commander_id = gate.commander();
+  for (int i = 0; i < 3; ++i) {
+    out.v[i] = gate.applied()(i);
+    out.omega[i] = gate.applied()(3 + i);
+  }
+  out.watchdog_timeout = gate.config().watchdog;
+  out.twists_accepted = c.count(TwistVerdict::accepted);
+  out.refused_not_armed = c.count(TwistVerdict::not_armed);
+  out.refused_stopped = c.count(TwistVerdict::stopped);
+  out.refused_other_controller = c.count(TwistVerdict::other_controller);
+  out.refused_stale_seq = c.count(TwistVerdict::stale_seq);
+  out.refused_non_finite = c.count(TwistVerdict::non_finite);
+  out.refused_absurd = c.count(TwistVerdict::absurd);
+  out.refused_malformed = refused_malformed;
+  out.saturated = c.saturated;
+  out.watchdog_trips = c.watchdog_trips;
+  out.takeovers = c.takeovers;
+  out.commands = c.commands;
+  out.condition = static_cast<std::int8_t>(condition);
+  out.limiting_joint = limiting_joint;
+  const std::string_view state = describe(gate.state());
+  const std::string_view motion = describe(condition);
+  char text[192];
+  const int length = names_joint(condition)
+                         ? std::snprintf(text, sizeof text, "%.*s; %.*s (joint %d)", static_cast<int>(state.size()),
+                                         state.data(), static_cast<int>(motion.size()), motion.data(), limiting_joint)
+                         : std::snprintf(text, sizeof text, "%.*s; %.*s", static_cast<int>(state.size()), state.data(),
+                                         static_cast<int>(motion.size()), motion.data());
+  out.message.assign(text, static_cast<std::size_t>(std::min<int>(std::max(length, 0), sizeof text - 1)));
+}
+
+}  // namespace esm
