@@ -1,0 +1,7 @@
+# The driver's tools: esm-driver-command (ARM / DISARM / STOP on DRIVER_COMMAND), esm-conformance
+# (checks a driver process against the contract of docs/drivers.md) and esm-bench-driver (the
+# compute of a 1 kHz driver tick).
+find_package(benchmark REQUIRED)
+
+add_executable(esm-bench-driver driver_bench.cpp)
+target_link_libraries(esm-bench-driver PRIVATE esm_sim_arm esm_driver benchmark::benchmark esm_warnings)

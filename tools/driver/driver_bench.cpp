@@ -1,0 +1,74 @@
+// esm-bench-driver: the compute of one 1 kHz driver tick (the command gate, then the arm: forward
+// kinematics, Jacobian, damped inverse, limits), beside its parts as baselines.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SVD>
+
+#include "esm/arm_motion.hpp"
+#include "esm/command_gate.hpp"
+
+namespace esm {
+namespace {
+
+const Twist kTwist = (Twist() << 0.05, 0.02, -0.03, 0.1, 0.2, 0.4).finished();
+
+void baseline_kdl_forward_and_jacobian(benchmark::State& state) {
+  const ArmKinematics arm(ur5e_dh());
+  JointVector q = load_robot(default_robot_path()).start_joints;
+  for (auto _ : state) {
+    q(0) += 1e-9;
+    benchmark::DoNotOptimize(arm.forward(q));
+    benchmark::DoNotOptimize(arm.jacobian(q));
+  }
+}
+BENCHMARK(baseline_kdl_forward_and_jacobian);
+
+void baseline_svd_6x6(benchmark::State& state) {
+  const ArmKinematics arm(ur5e_dh());
+  Matrix6d J = arm.jacobian(load_robot(default_robot_path()).start_joints);
+  for (auto _ : state) {
+    J(0, 0) += 1e-12;
+    const Eigen::JacobiSVD<Matrix6d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    benchmark::DoNotOptimize(svd.singularValues());
+  }
+}
+BENCHMARK(baseline_svd_6x6);
+
+void gate_tick(benchmark::State& state) {
+  CommandGate gate{CommandGateConfig{}};
+  gate.on_command(DriverCommand::arm, kAnyController, 0);
+  std::int64_t now = 0, seq = 1;
+  for (auto _ : state) {
+    if (seq % 10 == 0) gate.on_twist({7, seq, kTwist}, now);
+    ++seq;
+    now += 1'000'000;
+    benchmark::DoNotOptimize(gate.step(1e-3, now));
+  }
+}
+BENCHMARK(gate_tick);
+
+// One tick of the simulated UR5e: gate, then the arm. Range 0: free motion; 1: near the wrist
+// singularity (kappa past the slow-down threshold, so the look-ahead Jacobian and SVD run too).
+void driver_tick(benchmark::State& state) {
+  const RobotModel robot = load_robot(default_robot_path());
+  JointVector start = robot.start_joints;
+  if (state.range(0) == 1) start(4) = -0.12;
+  CommandGate gate{CommandGateConfig{}};
+  gate.on_command(DriverCommand::arm, kAnyController, 0);
+  ArmMotion arm(robot, start);
+  std::int64_t now = 0, seq = 1;
+  const Twist xi = state.range(0) == 1 ? Twist(kTwist * 0.01) : kTwist;
+  for (auto _ : state) {
+    if (seq % 10 == 0) gate.on_twist({7, seq, seq % 20 == 0 ? xi : Twist(-xi)}, now);
+    ++seq;
+    now += 1'000'000;
+    benchmark::DoNotOptimize(arm.step(gate.step(1e-3, now), 1e-3));
+  }
+  state.counters["kappa"] = arm.last_tick().condition_number;
+}
+BENCHMARK(driver_tick)->Arg(0)->Arg(1);
+
+}  // namespace
+}  // namespace esm
+
+BENCHMARK_MAIN();
