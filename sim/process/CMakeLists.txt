@@ -1,4 +1,6 @@
-# esm-sim: the simulated robot. Integrates the camera pose from the TWIST channel and publishes
-# CAMERA_POSE; a real robot's driver replaces it on the same channels.
+# esm-sim: the simulated robot driver (free camera or arm). Runs the command gate on TWIST and
+# DRIVER_COMMAND and publishes CAMERA_POSE, JOINT_STATE and DRIVER_STATUS; a real robot's driver
+# replaces it on the same channels (docs/drivers.md).
 add_executable(esm-sim main.cpp)
-target_link_libraries(esm-sim PRIVATE esm_sim esm_scene esm_lcmtypes esm_common esm_messages esm_warnings)
+target_link_libraries(esm-sim PRIVATE esm_sim esm_sim_arm esm_driver esm_scene esm_lcmtypes esm_common esm_messages
+  esm_warnings)

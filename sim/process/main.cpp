@@ -1,23 +1,30 @@
-// esm-sim: a simulated eye-in-hand camera. It integrates T_world_camera <- T * exp(xi dt) at a fixed
-// rate from the latest twist on TWIST, publishes the pose on CAMERA_POSE, stops the camera when twists
-// stop arriving (watchdog), and reports on stderr when a target corner leaves the view.
+// esm-sim: the simulated robot driver. The camera is either free-flying (the default) or on the
+// flange of a simulated arm (--robot ur5e). Both run the command gate (driver/command_gate.hpp,
+// docs/drivers.md): disarmed at start, one commander, seq order, STOP latch, watchdog, and twists
+// followed within speed, acceleration and jerk limits. Subscribes TWIST and DRIVER_COMMAND; publishes
+// CAMERA_POSE (and, for the arm, JOINT_STATE) at --publish-rate and DRIVER_STATUS at 10 Hz; reports
+// on stderr when the gate's state or the arm's condition changes and when a corner leaves the view.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "esm/data_files.hpp"
-#include "esm/camera_kinematics.hpp"
+#include "esm/arm_motion.hpp"
 #include "esm/camera_pose_t.hpp"
+#include "esm/channels.hpp"
+#include "esm/command_gate.hpp"
+#include "esm/data_files.hpp"
+#include "esm/driver_messages.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
 #include "esm/scene.hpp"
 #include "esm/stop_signal.hpp"
-#include "esm/twist_t.hpp"
 #include "esm/visibility_monitor.hpp"
 
 namespace esm {
@@ -26,87 +33,174 @@ namespace {
 struct SimConfig {
   std::string lcm_url = default_lcm_url();
   std::string scene = default_scene_path().string();
+  std::string robot;       // empty: the free camera; else a robot file's name (share/esmservo/robots)
+  std::string robot_file;  // a robot file's path (implies the arm)
   Vector6d start = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
+  Vector6d start_joints = Vector6d::Constant(std::nan(""));  // rad; NaN: the arm starts at --start (IK)
+  bool arm = false;
+  CommandGateConfig gate;
   double rate = 1000.0;          // Hz, integration
-  double publish_rate = 200.0;   // Hz, CAMERA_POSE
-  double watchdog = 0.1;         // s without a twist before the camera stops
-  double margin_px = 0.0;        // corners closer than this to the border count as out of view
-  double duration = 0.0;         // s, 0 = until stopped
-  std::string twist_channel = "TWIST";
-  std::string pose_channel = "CAMERA_POSE";
+  double publish_rate = 200.0;   // Hz, CAMERA_POSE and JOINT_STATE
+  double status_rate = 10.0;     // Hz, DRIVER_STATUS
+  double margin_px = 0.0;
+  double duration = 0.0;
+  std::string twist_channel{channel::kTwist}, pose_channel{channel::kCameraPose};
+  std::string joint_channel{channel::kJointState}, command_channel{channel::kDriverCommand};
+  std::string status_channel{channel::kDriverStatus};
 };
-
-std::optional<std::string> validate(const SimConfig& c) {
-  if (!(c.rate > 0.0 && c.rate <= 10000.0)) return "--rate must be in (0, 10000] Hz";
-  if (!(c.publish_rate > 0.0 && c.publish_rate <= c.rate)) return "--publish-rate must be in (0, --rate]";
-  if (!(c.watchdog > 0.0)) return "--watchdog must be positive";
-  if (!(c.margin_px >= 0.0)) return "--margin-px must be non-negative";
-  if (!(c.duration >= 0.0)) return "--duration must be non-negative";
-  if (c.twist_channel.empty() || c.pose_channel.empty()) return "channel names must not be empty";
-  return std::nullopt;
-}
 
 std::optional<int> parse(int argc, char** argv, SimConfig& c) {
   FlagParser flags("esm-sim",
-                   "Simulated camera: integrates the latest twist (TWIST) at a fixed rate and publishes the\n"
-                   "camera pose (CAMERA_POSE). Stops the camera when no twist arrives for --watchdog seconds.");
+                   "Simulated robot driver: a free camera (default) or a UR5e with the camera on its flange\n"
+                   "(--robot ur5e). Starts disarmed: arm it with --arm, 'tools/esm arm' or DRIVER_COMMAND. Follows\n"
+                   "one controller's TWIST within the limits of docs/drivers.md; publishes CAMERA_POSE,\n"
+                   "JOINT_STATE (arm) and DRIVER_STATUS.");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
   flags.add("scene", "scene file, for the visibility reports", c.scene);
-  flags.add("start", "initial T_world_camera: translation (m), rotation vector (rad)", std::span<double>(c.start.data(), 6),
-            "TX,TY,TZ,RX,RY,RZ");
+  flags.add("robot", "robot file by name in share/esmservo/robots (e.g. ur5e); empty = free camera", c.robot);
+  flags.add("robot-file", "robot file by path (implies the arm)", c.robot_file);
+  flags.add("start", "initial T_world_camera: translation (m), rotation vector (rad); the arm solves it by IK",
+            std::span<double>(c.start.data(), 6), "TX,TY,TZ,RX,RY,RZ");
+  flags.add("start-joints", "arm only: initial joint angles, rad (instead of --start)",
+            std::span<double>(c.start_joints.data(), 6), "Q1,...,Q6");
+  flags.add_switch("arm", "arm at start, for the first controller heard (tests, hand use)", c.arm);
+  flags.add("watchdog", "s without an accepted twist before decelerating to rest (at most 1)", c.gate.watchdog);
+  flags.add("max-linear", "linear speed limit, m/s", c.gate.linear.speed);
+  flags.add("max-angular", "angular speed limit, rad/s", c.gate.angular.speed);
+  flags.add("linear-acceleration", "linear acceleration limit, m/s^2", c.gate.linear.acceleration);
+  flags.add("angular-acceleration", "angular acceleration limit, rad/s^2", c.gate.angular.acceleration);
+  flags.add("linear-jerk", "linear jerk limit, m/s^3", c.gate.linear.jerk);
+  flags.add("angular-jerk", "angular jerk limit, rad/s^3", c.gate.angular.jerk);
   flags.add("rate", "integration rate, Hz", c.rate);
-  flags.add("publish-rate", "CAMERA_POSE rate, Hz", c.publish_rate);
-  flags.add("watchdog", "seconds without a twist before the camera stops", c.watchdog);
+  flags.add("publish-rate", "CAMERA_POSE and JOINT_STATE rate, Hz", c.publish_rate);
+  flags.add("status-rate", "DRIVER_STATUS rate, Hz", c.status_rate);
   flags.add("margin-px", "border width, px, inside which a corner counts as out of view", c.margin_px);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
   flags.add("twist-channel", "channel of the commands", c.twist_channel);
-  flags.add("pose-channel", "channel of the pose", c.pose_channel);
+  flags.add("pose-channel", "channel of the camera pose", c.pose_channel);
+  flags.add("joint-channel", "channel of the joint state", c.joint_channel);
+  flags.add("command-channel", "channel of ARM / DISARM / STOP", c.command_channel);
+  flags.add("status-channel", "channel of the driver status", c.status_channel);
   if (auto code = flags.parse(argc, argv)) return code;
-  if (auto problem = validate(c)) {
+  std::optional<std::string> problem;
+  if (!(c.rate > 0.0 && c.rate <= 10000.0)) problem = "--rate must be in (0, 10000] Hz";
+  else if (!(c.publish_rate > 0.0 && c.publish_rate <= c.rate)) problem = "--publish-rate must be in (0, --rate]";
+  else if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) problem = "--status-rate must be in (0, --rate]";
+  else if (!(c.margin_px >= 0.0)) problem = "--margin-px must be non-negative";
+  else if (!(c.duration >= 0.0)) problem = "--duration must be non-negative";
+  else if (!c.robot.empty() && !c.robot_file.empty()) problem = "give --robot or --robot-file, not both";
+  if (!problem) {
+    try {
+      validate(c.gate);
+    } catch (const std::invalid_argument& e) {
+      problem = e.what();
+    }
+  }
+  if (problem) {
     std::cerr << "esm-sim: " << *problem << "\n";
     return 2;
   }
   return std::nullopt;
 }
 
-class TwistInput {
+// The LCM side of the driver: decodes safely, hands twists and commands to the gate at the
+// receiver's monotonic time, and counts what did not decode.
+class DriverInput {
  public:
-  explicit TwistInput(CameraKinematics& kinematics) : kinematics_(kinematics) {}
-  void on_twist(const lcm::ReceiveBuffer*, const std::string&, const twist_t* msg) {
-    const Twist xi = (Twist() << msg->v[0], msg->v[1], msg->v[2], msg->omega[0], msg->omega[1], msg->omega[2]).finished();
-    kinematics_.command(xi, monotonic_ns() / 1000);
-    ++received_;
+  explicit DriverInput(CommandGate& gate) : gate_(gate) {}
+  void on_twist(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    if (decode(rbuf->data, rbuf->data_size, twist_) != DecodeProblem::none) {
+      ++malformed_;
+      return;
+    }
+    gate_.on_twist(twist_command(twist_), monotonic_ns());
   }
-  long received() const { return received_; }
+  void on_command(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    const std::optional<DriverCommand> command =
+        decode(rbuf->data, rbuf->data_size, command_) == DecodeProblem::none ? driver_command(command_) : std::nullopt;
+    if (!command) {
+      ++malformed_;
+      std::cerr << "esm-sim: refused a malformed DRIVER_COMMAND\n";
+      return;
+    }
+    gate_.on_command(*command, command_.controller_id, monotonic_ns());
+    std::cerr << "esm-sim: " << describe(*command) << " from '" << command_.sender << "'";
+    if (*command == DriverCommand::arm) {
+      std::cerr << " for " << (command_.controller_id == kAnyController ? std::string("the first controller heard")
+                                                                         : "controller " + std::to_string(command_.controller_id));
+    }
+    std::cerr << "\n";
+  }
+  std::int64_t malformed() const { return malformed_; }
 
  private:
-  CameraKinematics& kinematics_;
-  long received_ = 0;
+  CommandGate& gate_;
+  twist_t twist_;
+  driver_command_t command_;
+  std::int64_t malformed_ = 0;
 };
 
-camera_pose_t pose_message(const CameraKinematics& k, std::int64_t utime, std::int64_t seq) {
+// The body the gate moves: the free camera, or the arm through its joints.
+struct Body {
+  std::optional<ArmMotion> arm;
+  Eigen::Isometry3d free_camera = Eigen::Isometry3d::Identity();
+  Twist free_twist = Twist::Zero();
+
+  void step(const Twist& applied, double dt) {
+    if (arm) {
+      arm->step(applied, dt);
+    } else {
+      free_twist = applied;
+      if (!applied.isZero(0.0)) free_camera = integrate_twist(free_camera, applied, dt);
+    }
+  }
+  Eigen::Isometry3d T_world_camera() const { return arm ? arm->T_world_camera() : free_camera; }
+  const Twist& camera_twist() const { return arm ? arm->camera_twist() : free_twist; }
+  MotionCondition condition() const { return arm ? arm->last_tick().condition : MotionCondition::none; }
+  int limiting_joint() const { return arm ? arm->last_tick().limiting_joint : -1; }
+};
+
+Body make_body(const SimConfig& c) {
+  Body body;
+  if (c.robot.empty() && c.robot_file.empty()) {
+    body.free_camera = pose_from_vector(c.start);
+    return body;
+  }
+  const RobotModel robot = load_robot(c.robot_file.empty() ? default_robot_path(c.robot) : c.robot_file);
+  const JointVector start = c.start_joints.allFinite() ? JointVector(c.start_joints)
+                                                       : joints_for_camera_pose(robot, pose_from_vector(c.start));
+  body.arm.emplace(robot, start);
+  return body;
+}
+
+camera_pose_t pose_message(const Body& body, bool watchdog, std::int64_t utime, std::int64_t seq) {
   camera_pose_t m{};
   m.utime = utime;
   m.seq = seq;
-  const Eigen::Vector3d p = k.pose().translation();
-  const Eigen::Quaterniond q(k.pose().rotation());
+  const Eigen::Isometry3d T = body.T_world_camera();
+  const Eigen::Quaterniond q(T.rotation());
   for (int i = 0; i < 3; ++i) {
-    m.position[i] = p(i);
-    m.v[i] = k.applied()(i);
-    m.omega[i] = k.applied()(3 + i);
+    m.position[i] = T.translation()(i);
+    m.v[i] = body.camera_twist()(i);
+    m.omega[i] = body.camera_twist()(3 + i);
   }
   m.orientation[0] = q.w();
   m.orientation[1] = q.x();
   m.orientation[2] = q.y();
   m.orientation[3] = q.z();
-  m.watchdog = k.watchdog_tripped();
+  m.watchdog = watchdog;
   return m;
 }
 
 int run(const SimConfig& c) {
   Scene scene;
+  Body body;
   try {
     scene = load_scene(c.scene);
+    body = make_body(c);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "esm-sim: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "esm-sim: " << e.what() << "\n";
     return 1;
@@ -116,49 +210,83 @@ int run(const SimConfig& c) {
     std::cerr << "esm-sim: cannot open LCM at '" << c.lcm_url << "'\n";
     return 1;
   }
-  CameraKinematics kinematics(pose_from_vector(c.start), static_cast<std::int64_t>(std::llround(c.watchdog * 1e6)));
+  CommandGate gate(c.gate);
+  if (c.arm) gate.on_command(DriverCommand::arm, kAnyController, monotonic_ns());
+  DriverInput input(gate);
+  lcm.subscribe(c.twist_channel, &DriverInput::on_twist, &input);
+  lcm.subscribe(c.command_channel, &DriverInput::on_command, &input);
   VisibilityMonitor monitor(scene, c.margin_px);
-  TwistInput input(kinematics);
-  lcm.subscribe(c.twist_channel, &TwistInput::on_twist, &input);
   install_stop_handlers();
 
+  joint_state_t joints{};
+  driver_status_t status{};
+  status.driver = body.arm ? body.arm->robot().name + "-sim" : "free-camera";
+  status.message.reserve(192);
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / c.rate));
   const int publish_every = std::max(1, static_cast<int>(std::lround(c.rate / c.publish_rate)));
+  const int status_every = std::max(1, static_cast<int>(std::lround(c.rate / c.status_rate)));
   const std::int64_t start_ns = monotonic_ns();
   PeriodicSchedule schedule(period_ns, start_ns);
-  std::int64_t last_ns = start_ns;
-  std::int64_t seq = 0;
-  bool was_tripped = false;
-  std::cerr << "esm-sim: camera at " << c.start.transpose() << ", " << c.rate << " Hz, pose on " << c.pose_channel
-            << " at " << c.rate / publish_every << " Hz, watchdog " << c.watchdog << " s\n";
+  std::int64_t last_ns = start_ns, pose_seq = 0, status_seq = 0;
+  GateState last_state = gate.state();
+  MotionCondition last_condition = MotionCondition::none;
+  std::cerr << "esm-sim: " << status.driver << ", camera at " << pose_to_vector(body.T_world_camera()).transpose();
+  if (body.arm) std::cerr << ", joints " << body.arm->position().transpose();
+  std::cerr << ", " << c.rate << " Hz, " << describe(gate.state()) << ", watchdog " << c.gate.watchdog << " s\n";
   for (std::int64_t tick = 0; !stop_requested(); ++tick) {
     schedule.wait();
     while (lcm.handleTimeout(0) > 0) {
     }
     const std::int64_t now_ns = monotonic_ns();
-    // The real elapsed time, so that a late tick does not slow the simulated camera down.
+    // The real elapsed time, so that a late tick does not slow the simulated robot down.
     const double dt = std::min(static_cast<double>(now_ns - last_ns) * 1e-9, 10.0 / c.rate);
     last_ns = now_ns;
-    kinematics.step(dt, now_ns / 1000);
-    if (kinematics.watchdog_tripped() != was_tripped) {
-      was_tripped = kinematics.watchdog_tripped();
-      std::cerr << "esm-sim: " << (was_tripped ? "watchdog: no twist for " + std::to_string(c.watchdog) + " s, camera stopped"
-                                               : std::string("twists again, camera moving"))
-                << "\n";
+    body.step(gate.step(dt, now_ns), dt);
+    if (gate.state() != last_state) {
+      last_state = gate.state();
+      std::cerr << "esm-sim: " << describe(last_state) << "\n";
+    }
+    if (body.condition() != last_condition) {
+      last_condition = body.condition();
+      std::cerr << "esm-sim: " << describe(last_condition);
+      if (names_joint(last_condition)) std::cerr << " (joint " << body.limiting_joint() << ")";
+      if (body.arm) std::cerr << ", condition number " << body.arm->last_tick().condition_number;
+      std::cerr << "\n";
     }
     if (tick % publish_every == 0) {
-      const camera_pose_t msg = pose_message(kinematics, realtime_us(), seq++);
-      lcm.publish(c.pose_channel, &msg);
-      for (const VisibilityChange& change : monitor.update(kinematics.pose())) {
+      const std::int64_t utime = realtime_us();
+      const camera_pose_t pose = pose_message(body, gate.state() == GateState::watchdog, utime, pose_seq);
+      lcm.publish(c.pose_channel, &pose);
+      if (body.arm) {
+        const ArmMotion& arm = *body.arm;
+        const ArmTick& t = arm.last_tick();
+        fill_joint_state({std::span<const double>(arm.position().data(), kArmJoints),
+                          std::span<const double>(arm.velocity().data(), kArmJoints), arm.T_base_flange(), t.condition,
+                          t.limiting_joint, t.condition_number, t.speed_scale},
+                         utime, pose_seq, joints);
+        lcm.publish(c.joint_channel, &joints);
+      }
+      ++pose_seq;
+      for (const VisibilityChange& change : monitor.update(body.T_world_camera())) {
         std::cerr << "esm-sim: " << describe(change) << "\n";
       }
     }
+    if (tick % status_every == 0) {
+      fill_driver_status(gate, body.condition(), body.limiting_joint(), input.malformed(), realtime_us(), status_seq++,
+                         status);
+      lcm.publish(c.status_channel, &status);
+    }
     if (c.duration > 0.0 && static_cast<double>(now_ns - start_ns) * 1e-9 >= c.duration) break;
   }
-  std::cerr << "esm-sim: stopped at " << pose_to_vector(kinematics.pose()).transpose() << "; twists received "
-            << input.received() << ", refused " << kinematics.refused_twists() << ", watchdog trips "
-            << kinematics.watchdog_trips() << ", corners gone behind " << monitor.went_behind() << ", out of view "
-            << monitor.went_outside() << ", missed ticks " << schedule.missed() << "\n";
+  const GateCounters& n = gate.counters();
+  std::cerr << "esm-sim: stopped at " << pose_to_vector(body.T_world_camera()).transpose() << "; twists accepted "
+            << n.count(TwistVerdict::accepted) << ", refused " << n.refused() << " (not armed "
+            << n.count(TwistVerdict::not_armed) << ", stopped " << n.count(TwistVerdict::stopped) << ", other controller "
+            << n.count(TwistVerdict::other_controller) << ", stale seq " << n.count(TwistVerdict::stale_seq)
+            << ", non-finite " << n.count(TwistVerdict::non_finite) << ", absurd " << n.count(TwistVerdict::absurd)
+            << "), malformed packets " << input.malformed() << ", watchdog trips " << n.watchdog_trips
+            << ", corners gone behind " << monitor.went_behind() << ", out of view " << monitor.went_outside()
+            << ", missed ticks " << schedule.missed() << "\n";
   return 0;
 }
 

@@ -2,7 +2,7 @@
 # kinematics and the messages in-process, without the network; end-to-end tests (label system) start
 # the real processes over real LCM, each on its own multicast port.
 esm_add_test(test_system_units
-  SOURCES controller_core_test.cpp latest_value_test.cpp messages_test.cpp camera_kinematics_test.cpp
+  SOURCES controller_core_test.cpp latest_value_test.cpp messages_test.cpp
   LIBS esm_controller_loop esm_sim esm_common esm_messages Threads::Threads
   LABELS unit)
 # Its own binary: it counts every allocation of the process.

@@ -46,8 +46,10 @@ class System:
         url = self.url + f"&recv_buf_size={IMAGE_RECEIVE_BUFFER}"
         return self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={url}", str(log or self.log)])
 
-    def sim(self, start=DEFAULT_START, extra=()):
-        return self.start("sim", ["esm-sim", "--lcm-url", self.url, "--start", start, *extra])
+    def sim(self, start=DEFAULT_START, extra=(), armed=True):
+        """The simulator; armed at start unless armed=False (it then waits for an ARM on DRIVER_COMMAND)."""
+        return self.start("sim", ["esm-sim", "--lcm-url", self.url, "--start", start, *(["--arm"] if armed else []),
+                                  *extra])
 
     def vision(self, extra=()):
         return self.start("vision", ["esm-vision", "--lcm-url", self.url, "--quiet", *extra])

@@ -5,3 +5,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(esm-bench-driver driver_bench.cpp)
 target_link_libraries(esm-bench-driver PRIVATE esm_sim_arm esm_driver benchmark::benchmark esm_warnings)
+
+add_executable(esm-driver-command driver_command_main.cpp)
+target_link_libraries(esm-driver-command PRIVATE esm_messages esm_common esm_lcmtypes esm_warnings)

@@ -52,6 +52,8 @@ ArmKinematics::ArmKinematics(const DhTable& dh)
       jac_(std::make_unique<KDL::Jacobian>(kArmJoints)) {}
 
 ArmKinematics::~ArmKinematics() = default;
+ArmKinematics::ArmKinematics(ArmKinematics&&) noexcept = default;
+ArmKinematics& ArmKinematics::operator=(ArmKinematics&&) noexcept = default;
 
 Eigen::Isometry3d ArmKinematics::forward(const JointVector& q) const {
   q_->data = q;

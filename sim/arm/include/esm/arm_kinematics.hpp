@@ -43,6 +43,9 @@ class ArmKinematics {
   ~ArmKinematics();
   ArmKinematics(const ArmKinematics&) = delete;
   ArmKinematics& operator=(const ArmKinematics&) = delete;
+  // Movable: the solvers hold the chain by reference, and it stays where it is on the heap.
+  ArmKinematics(ArmKinematics&&) noexcept;
+  ArmKinematics& operator=(ArmKinematics&&) noexcept;
 
   Eigen::Isometry3d forward(const JointVector& q) const;  // T_base_flange
   Matrix6d jacobian(const JointVector& q) const;
