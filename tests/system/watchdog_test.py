@@ -8,8 +8,8 @@ from system_harness import System, check, main
 
 WATCHDOG = 0.1
 # esm-sim's defaults (driver/include/esm/command_gate.hpp): acceleration and jerk, linear and angular.
-LINEAR = (1.0, 10.0)
-ANGULAR = (2.0, 20.0)
+LINEAR = (1.0, 100.0)
+ANGULAR = (2.0, 200.0)
 
 
 def stopping_time(speed, limits):
@@ -41,9 +41,10 @@ def test(build, port):
         check(stopped is not None, "the camera stops after the kill")
         delay = (stopped["utime"] - killed_at) / 1e6
         budget = WATCHDOG + max(stopping_time(linear(before[-1]), LINEAR), stopping_time(angular(before[-1]), ANGULAR))
-        # 60 ms of slack: the twist in flight at the kill, the 5 ms pose period and LCM's latency.
-        check(delay < budget + 0.06, f"it came to rest {delay * 1000:.0f} ms after the kill "
-                                     f"(< {budget * 1000:.0f} + 60 ms: watchdog plus the limits' stopping time)")
+        # 100 ms of slack: the twist in flight at the kill, the discrete tail of the profile (22 ms in
+        # tests/driver), the 5 ms pose period and LCM latency; 41 ms over the budget was measured.
+        check(delay < budget + 0.1, f"it came to rest {delay * 1000:.0f} ms after the kill "
+                                     f"(< {budget * 1000:.0f} + 100 ms: watchdog plus the limits' stopping time)")
         tripped = [p for p in after if p["watchdog"] == 1]
         check(len(tripped) > 0 and all(p["watchdog"] == 1 for p in after if p["utime"] >= tripped[0]["utime"]),
               "... by the watchdog, which stays tripped")

@@ -13,6 +13,7 @@
 #include "esm/camera_pose_t.hpp"
 #include "esm/controller_config_t.hpp"
 #include "esm/controller_status_t.hpp"
+#include "esm/driver_messages.hpp"
 #include "esm/features_t.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/image_t.hpp"
@@ -59,6 +60,7 @@ class Exporter {
     if (controller_status_t m; decode_as(e, m)) return status(e, m);
     if (controller_config_t m; decode_as(e, m)) return config(e, m);
     if (image_t m; decode_as(e, m)) return image(e, m);
+    if (add_driver_message(e)) return;
     ++skipped_[e.channel];
   }
 
@@ -159,6 +161,50 @@ class Exporter {
     for (int row = 0; row < m.height; ++row) {
       pgm.write(reinterpret_cast<const char*>(m.data.data()) + static_cast<std::ptrdiff_t>(row) * m.stride, m.width);
     }
+  }
+
+  // The driver's messages, through their layout-checked decode (a log is not trusted either).
+  bool add_driver_message(const lcm::LogEvent& e) {
+    const auto size = static_cast<std::size_t>(e.datalen);
+    if (joint_state_t m; decode(e.data, size, m) == DecodeProblem::none) {
+      Row r;
+      r << e.timestamp << m.utime << m.seq << int(m.n);
+      for (int i = 0; i < m.n; ++i) r << m.position[static_cast<std::size_t>(i)];
+      for (int i = 0; i < m.n; ++i) r << m.velocity[static_cast<std::size_t>(i)];
+      for (double x : m.flange_position) r << x;
+      for (double x : m.flange_orientation) r << x;
+      r << int(m.condition) << int(m.limiting_joint) << m.condition_number << m.speed_scale;
+      std::string header = "log_utime,utime,seq,n";
+      for (const char* field : {"q", "qd"}) {
+        for (int i = 0; i < m.n; ++i) header.append(",").append(field).append(std::to_string(i));
+      }
+      header += ",fx,fy,fz,fqw,fqx,fqy,fqz,condition,limiting_joint,condition_number,speed_scale";
+      write(e.channel, header.c_str(), r);
+      return true;
+    }
+    if (driver_status_t m; decode(e.data, size, m) == DecodeProblem::none) {
+      Row r;
+      r << e.timestamp << m.utime << m.seq << m.driver << int(m.state) << int(m.armed) << int(m.stopped)
+        << int(m.watchdog) << m.armed_for << m.commander_id << m.v[0] << m.v[1] << m.v[2] << m.omega[0] << m.omega[1]
+        << m.omega[2] << m.watchdog_timeout << m.twists_accepted << m.refused_not_armed << m.refused_stopped
+        << m.refused_other_controller << m.refused_stale_seq << m.refused_non_finite << m.refused_absurd
+        << m.refused_malformed << m.saturated << m.watchdog_trips << m.takeovers << m.commands << int(m.condition)
+        << int(m.limiting_joint) << m.message;
+      write(e.channel,
+            "log_utime,utime,seq,driver,state,armed,stopped,watchdog,armed_for,commander_id,vx,vy,vz,wx,wy,wz,"
+            "watchdog_timeout,twists_accepted,refused_not_armed,refused_stopped,refused_other_controller,"
+            "refused_stale_seq,refused_non_finite,refused_absurd,refused_malformed,saturated,watchdog_trips,takeovers,"
+            "commands,condition,limiting_joint,message",
+            r);
+      return true;
+    }
+    if (driver_command_t m; decode(e.data, size, m) == DecodeProblem::none) {
+      Row r;
+      r << e.timestamp << m.utime << m.seq << int(m.command) << m.controller_id << m.sender;
+      write(e.channel, "log_utime,utime,seq,command,controller_id,sender", r);
+      return true;
+    }
+    return false;
   }
 
   std::filesystem::path dir_;

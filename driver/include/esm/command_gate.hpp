@@ -34,8 +34,10 @@ inline constexpr double kMaxWatchdog = 1.0;
 
 struct CommandGateConfig {
   double watchdog = 0.1;  // s without an accepted twist before the target becomes zero; (0, kMaxWatchdog]
-  MotionLimits linear{0.5, 1.0, 10.0};   // m/s, m/s^2, m/s^3
-  MotionLimits angular{1.0, 2.0, 20.0};  // rad/s, rad/s^2, rad/s^3
+  // Jerk limits low enough to smooth every step, high enough to add little lag: 10 m/s^3 delayed
+  // small corrections by up to 0.1 s and made the servo loop ring (measured, docs/drivers.md).
+  MotionLimits linear{0.5, 1.0, 100.0};   // m/s, m/s^2, m/s^3
+  MotionLimits angular{1.0, 2.0, 200.0};  // rad/s, rad/s^2, rad/s^3
   // A twist beyond these is not a command but garbage: refused, not scaled.
   double absurd_linear = 10.0;   // m/s
   double absurd_angular = 20.0;  // rad/s

@@ -19,12 +19,13 @@ TEST(ArmMotion, TheCameraMovesWithTheCommandedTwist) {
   const Twist xi = (Twist() << 0.02, -0.01, 0.03, 0.05, -0.02, 0.1).finished();
   for (int i = 0; i < 200; ++i) arm.step(xi, kDt);  // past the acceleration ramp
   Eigen::Isometry3d expected = arm.T_world_camera();
-  for (int i = 0; i < 100; ++i) {
+  for (int i = 0; i < 1000; ++i) {
     arm.step(xi, kDt);
     expected = integrate_twist(expected, xi, kDt);
   }
   EXPECT_LT((arm.camera_twist() - xi).norm(), 1e-9);
   EXPECT_LT((arm.T_world_camera().translation() - expected.translation()).norm(), 1e-5);
+  EXPECT_LT(Eigen::AngleAxisd(arm.T_world_camera().linear().transpose() * expected.linear()).angle(), 1e-5);
   EXPECT_EQ(arm.last_tick().condition, MotionCondition::none);
 }
 
