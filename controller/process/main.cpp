@@ -24,6 +24,7 @@
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
 #include "esm/controller_status_t.hpp"
+#include "esm/driver_messages.hpp"
 #include "esm/features_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/latest_value.hpp"
@@ -55,6 +56,7 @@ struct ProcessConfig {
   int converged_frames = 10;
   std::string features_channel = "FEATURES", twist_channel = "TWIST";
   std::string status_channel = "CONTROLLER_STATUS", config_channel = "CONTROLLER_CONFIG";
+  std::string driver_status_channel = "DRIVER_STATUS";
   bool realtime = false;
   int priority = 80;
   double duration = 0.0;
@@ -91,6 +93,8 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("twist-channel", "output channel of the twist", c.twist_channel);
   flags.add("status-channel", "output channel of the status", c.status_channel);
   flags.add("config-channel", "output channel of the configuration", c.config_channel);
+  flags.add("driver-status-channel", "the robot driver's status: while it reports STOP, command zero",
+            c.driver_status_channel);
   flags.add_switch("realtime", "SCHED_FIFO for the loop and mlockall (warns when not allowed)", c.realtime);
   flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
@@ -156,6 +160,19 @@ class FeatureInput {
   int max_points_;
 };
 
+// Whether the robot driver reports a latched STOP (DRIVER_STATUS), set on the LCM thread.
+class DriverStopInput {
+ public:
+  void on_status(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    if (decode(rbuf->data, rbuf->data_size, status_) == DecodeProblem::none) stopped_.store(status_.stopped != 0);
+  }
+  bool stopped() const { return stopped_.load(); }
+
+ private:
+  driver_status_t status_;
+  std::atomic<bool> stopped_{false};
+};
+
 void go_realtime(int priority) {
   const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
   if (!locked) {
@@ -210,6 +227,8 @@ int run(const ProcessConfig& pc) {
   auto latest = std::make_unique<LatestValue<FeatureFrame>>();
   FeatureInput input(*latest, config.max_points);
   lcm.subscribe(pc.features_channel, &FeatureInput::on_features, &input);
+  DriverStopInput driver;
+  lcm.subscribe(pc.driver_status_channel, &DriverStopInput::on_status, &driver);
   install_stop_handlers();
   std::atomic<bool> running{true};
   std::thread lcm_thread([&lcm, &running] {
@@ -244,6 +263,7 @@ int run(const ProcessConfig& pc) {
   std::int64_t last_wake_ns = start_ns;
   bool have_frame = false;
   ControllerState last_state = ControllerState::waiting;
+  bool was_driver_stopped = false;
   std::int64_t seq = 0;
   for (; !stop_requested(); ++seq) {
     schedule.wait();
@@ -251,7 +271,17 @@ int run(const ProcessConfig& pc) {
     have_frame = latest->take() || have_frame;
     const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
     fill_twist_message(tick, realtime_us(), seq, twist);
+    const bool driver_stopped = driver.stopped();
+    if (driver_stopped) {
+      for (int i = 0; i < 3; ++i) twist.v[i] = twist.omega[i] = 0.0;
+      twist.status = twist_t::STATUS_DRIVER_STOPPED;
+    }
     twist_out.publish(lcm, pc.twist_channel, twist);
+    if (driver_stopped != was_driver_stopped) {
+      was_driver_stopped = driver_stopped;
+      std::fprintf(stderr, "esm-controller: %s\n", driver_stopped ? "the driver reports STOP: stopped, commanding zero"
+                                                                   : "the driver is no longer stopped: servoing again");
+    }
 
     if (tick.state != last_state) {
       std::fprintf(stderr, "esm-controller: %.*s -> %.*s (error %.3f px, %d points)\n",
@@ -264,10 +294,12 @@ int run(const ProcessConfig& pc) {
       const LoopSummary s = stats.take();
       const StepResult& step = *tick.step;
       status.utime = twist.utime;
-      status.state = static_cast<std::int8_t>(tick.state);
-      status.twist_status = static_cast<std::int8_t>(tick.status);
+      status.state = driver_stopped ? controller_status_t::STATE_STOPPED : static_cast<std::int8_t>(tick.state);
+      status.twist_status = twist.status;
       const std::string_view words =
-          step.problem != FrameProblem::none && tick.status != TwistStatus::stale ? describe(step.problem) : describe(tick.status);
+          driver_stopped ? std::string_view("the robot driver reports STOP: commanding zero until it is re-armed")
+          : step.problem != FrameProblem::none && tick.status != TwistStatus::stale ? describe(step.problem)
+                                                                                    : describe(tick.status);
       status.message.assign(words.data(), words.size());
       status.features_seq = step.features_seq;
       status.features_age = tick.features_age;

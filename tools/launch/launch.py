@@ -3,6 +3,10 @@
 for the summary. Stops them all cleanly (SIGINT, controller first so that its last twist is zero) on
 Ctrl-C, on convergence with --until-converged, or at the timeout. Prints the summary and the log's path.
 
+The simulator starts disarmed (docs/drivers.md); launch arms it once valid FEATURES have been seen
+(esm-driver-command arm --wait-features), or at once with --arm-at-start. --robot ur5e runs the
+simulated arm instead of the free camera.
+
 Scenario files (scenarios/*.conf) hold 'key: value' lines: scene, start, desired, law, gain, timeout,
 desired_file; flags override them. teach.py and replay.py reuse the process handling below.
 """
@@ -64,6 +68,11 @@ def parse_args(argv):
     p.add_argument("--camera-rate", type=float, help="vision frame rate, Hz")
     p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
     p.add_argument("--summary", help="also write the summary to this file")
+    p.add_argument("--robot", help="simulate this arm (sim/robots/NAME.yaml, e.g. ur5e); default: the free camera")
+    p.add_argument("--robot-file", help="simulate the arm of this robot file")
+    p.add_argument("--arm-at-start", action="store_true",
+                   help="arm the simulator at start instead of once valid FEATURES have been seen")
+    p.add_argument("--arm-min-points", type=int, default=4, help="valid feature points needed before arming")
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
                    help="build folder holding bin/esm-* (default ESM_BUILD_DIR or build/)")
     p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
@@ -106,7 +115,7 @@ class Run:
 
     def stop(self):
         # Controller first (its last twist is zero), logger last (it records everyone's last words).
-        order = ["monitor", "teach", "player", "controller", "vision", "sim", "logger"]
+        order = ["monitor", "arming", "teach", "player", "controller", "vision", "sim", "logger"]
         for name in order:
             for n, proc in self.procs:
                 if n == name and proc.poll() is None:
@@ -123,7 +132,17 @@ class Run:
         a = self.args
         url = a.lcm_url
         self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={with_receive_buffer(url)}", str(self.log)])
-        self.start("sim", [str(self.bin / "esm-sim"), "--lcm-url", url, "--scene", a.scene, "--start", a.start])
+        sim = [str(self.bin / "esm-sim"), "--lcm-url", url, "--scene", a.scene, "--start", a.start]
+        if a.robot:
+            sim += ["--robot", a.robot]
+        if a.robot_file:
+            sim += ["--robot-file", a.robot_file]
+        if a.arm_at_start:
+            sim.append("--arm")
+        self.start("sim", sim)
+        if not a.arm_at_start:
+            self.start("arming", [str(self.bin / "esm-driver-command"), "arm", "--lcm-url", url, "--sender", "launch",
+                                  "--wait-features", str(a.arm_min_points), "--timeout", str(a.timeout)])
         vision = [str(self.bin / "esm-vision"), "--lcm-url", url, "--scene", a.scene]
         if a.publish_images:
             vision.append("--publish-images")
@@ -154,7 +173,9 @@ class Run:
             summary, _ = mon.communicate()
             code = 130
         finally:
-            crashed = [n for n, p in self.procs if n != "monitor" and p.poll() is not None]
+            # The arming tool's work is done once it exits 0.
+            crashed = [n for n, p in self.procs if n != "monitor" and p.poll() is not None
+                       and not (n == "arming" and p.returncode == 0)]
             self.stop()
         print(summary, end="")
         print(f"log: {self.log}")

@@ -107,9 +107,28 @@ def main(argv):
     ax.set_aspect("equal")
     ax.legend(fontsize=7, loc="lower right")
     files.append(save(fig, out / "image_trajectories.png"))
+
+    # An arm's run (esm-sim --robot): its joint trajectories, beside the camera's.
+    if (src / "JOINT_STATE.csv").exists():
+        files.append(plot_joints(read(src / "JOINT_STATE.csv"), seconds, out / "joints.png"))
     for f in files:
         print(f)
     return 0
+
+
+def plot_joints(joints, seconds, path):
+    n = int(float(joints[0]["n"]))
+    ts = [seconds(j["utime"]) for j in joints]
+    fig, (axq, axd) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    for i in range(n):
+        axq.plot(ts, [float(j[f"q{i}"]) for j in joints], label=f"$q_{i + 1}$")
+        axd.plot(ts, [float(j[f"qd{i}"]) for j in joints], label=f"$\\dot q_{i + 1}$")
+    axq.set(ylabel="rad", title="Joint trajectories")
+    axd.set(ylabel="rad/s", xlabel="time (s)")
+    for axis in (axq, axd):
+        axis.legend(loc="right", fontsize=7)
+        axis.grid(True, alpha=0.3)
+    return save(fig, path)
 
 
 def save(fig, path):
