@@ -68,8 +68,8 @@ DecodeProblem decode(const void* data, std::size_t size, driver_command_t& out) 
 DecodeProblem decode(const void* data, std::size_t size, driver_status_t& out) {
   WireCheck w(data, size);
   // hash, utime, seq; driver; state, armed, stopped, watchdog, armed_for, commander_id, v, omega,
-  // watchdog_timeout, 12 counters, condition, limiting_joint; message.
-  w.skip(kHash + 8 + 8).string().skip(4 + 8 + 8 + 24 + 24 + 8 + 12 * 8 + 1 + 4).string();
+  // watchdog_timeout, 6 limits, 12 counters, condition, limiting_joint; message.
+  w.skip(kHash + 8 + 8).string().skip(4 + 8 + 8 + 24 + 24 + 8 + 6 * 8 + 12 * 8 + 1 + 4).string();
   return checked_decode(fits_int(size) && w.exact(), data, size, out);
 }
 
@@ -146,6 +146,12 @@ void fill_driver_status(const CommandGate& gate, MotionCondition condition, int 
     out.omega[i] = gate.applied()(3 + i);
   }
   out.watchdog_timeout = gate.config().watchdog;
+  out.linear_speed_limit = gate.config().linear.speed;
+  out.angular_speed_limit = gate.config().angular.speed;
+  out.linear_acceleration_limit = gate.config().linear.acceleration;
+  out.angular_acceleration_limit = gate.config().angular.acceleration;
+  out.linear_jerk_limit = gate.config().linear.jerk;
+  out.angular_jerk_limit = gate.config().angular.jerk;
   out.twists_accepted = c.count(TwistVerdict::accepted);
   out.refused_not_armed = c.count(TwistVerdict::not_armed);
   out.refused_stopped = c.count(TwistVerdict::stopped);

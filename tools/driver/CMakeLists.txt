@@ -8,3 +8,6 @@ target_link_libraries(esm-bench-driver PRIVATE esm_sim_arm esm_driver benchmark:
 
 add_executable(esm-driver-command driver_command_main.cpp)
 target_link_libraries(esm-driver-command PRIVATE esm_messages esm_common esm_lcmtypes esm_warnings)
+
+add_executable(esm-conformance conformance_main.cpp)
+target_link_libraries(esm-conformance PRIVATE esm_messages esm_common esm_lcmtypes esm_warnings)
