@@ -81,9 +81,11 @@ TwistVerdict CommandGate::judge(const TwistCommand& c, std::int64_t now_ns) {
   if (c.controller_id == kAnyController) return TwistVerdict::other_controller;  // 0 names no controller
   const bool is_commander = commander_ != kAnyController && c.controller_id == commander_;
   if (!is_commander) {
-    const bool may_take_over =
-        commander_ == kAnyController ? armed_for_ == kAnyController || c.controller_id == armed_for_
-                                     : commander_silent(now_ns);
+    // Armed for a named controller, no other ever takes over: a replayed log or a stray controller
+    // must not inherit the arm when the named one dies.
+    const bool may_take_over = armed_for_ == kAnyController
+                                   ? commander_ == kAnyController || commander_silent(now_ns)
+                                   : commander_ == kAnyController && c.controller_id == armed_for_;
     if (!may_take_over) return TwistVerdict::other_controller;
   }
   // Kept across ARM: re-arming for the same controller does not let its old twists replay.

@@ -80,6 +80,17 @@ TEST(CommandGate, ANewControllerTakesOverOnlyAfterTheCommanderFellSilentPastTheW
   EXPECT_EQ(d.gate.counters().takeovers, 1);
 }
 
+TEST(CommandGate, ArmedForANamedControllerNoOtherTakesOverEvenAfterItFellSilent) {
+  Driver d;
+  d.arm(kController);
+  std::int64_t seq = 1;
+  d.run(0.2, kController, &seq);
+  d.run(0.5);
+  EXPECT_EQ(d.twist(kRogue, 1), TwistVerdict::other_controller);
+  EXPECT_EQ(d.gate.commander(), kController);
+  EXPECT_EQ(d.twist(kController, seq++), TwistVerdict::accepted) << "the named one may resume";
+}
+
 TEST(CommandGate, ANewControllerTakesOverAfterReArming) {
   Driver d;
   d.arm();

@@ -318,10 +318,23 @@ int check_driver(Bus& bus) {
          fmt("silent commander: at rest %.3f s after its last twist (watchdog %.3g s), peak %.3g m/s^2 %.3g rad/s^2",
              rest_after, first.watchdog_timeout, dog_linear, dog_angular));
 
-  // Takeover after silence.
+  // Armed for A by name: nobody else inherits the arm, even with A silent.
+  const std::int64_t refused_before = bus.status->refused_other_controller;
   bus.run(0.3, kControllerB, backward);
-  r.rule("takeover after silence", bus.status->commander_id == kControllerB && bus.status->takeovers > 0,
-         "a new controller takes over once the commander was silent past the watchdog");
+  r.rule("named commander kept", bus.status->commander_id == kControllerA &&
+                                     bus.status->refused_other_controller > refused_before &&
+                                     at_rest(bus.poses.back().twist),
+         "armed for a named controller: another is refused even after it fell silent");
+
+  // Armed for any controller: one takes over once the commander was silent past the watchdog.
+  bus.send_command(DriverCommand::arm);
+  bus.until(1.0, [&] { return bus.status && bus.status->armed && bus.status->armed_for == kAnyController; });
+  bus.run(0.3, kControllerA, forward);
+  bus.run(0.3);
+  const std::int64_t takeovers_before = bus.status->takeovers;
+  bus.run(0.3, kControllerB, backward);
+  r.rule("takeover after silence", bus.status->commander_id == kControllerB && bus.status->takeovers > takeovers_before,
+         "armed for any controller: a new one takes over once the commander was silent past the watchdog");
   bus.send_command(DriverCommand::disarm);
   bus.until(1.0, [&] { return bus.status && bus.status->state == driver_status_t::STATE_DISARMED; });
   bus.run(1.0);

@@ -4,9 +4,10 @@
 // driver); docs/drivers.md is the contract it implements.
 //
 //  - Safe start: the gate starts disarmed and applies nothing until armed.
-//  - One commander: armed for a controller_id (or for kAnyController: the first one heard after
-//    arming), it follows that controller only. Another id is refused and counted; it takes over only
-//    after a new ARM, or once the commander has been silent for longer than the watchdog.
+//  - One commander: armed for a controller_id, it follows that controller only, until the next ARM.
+//    Armed for kAnyController, it follows the first controller heard; another id is refused and
+//    counted, and takes over only after a new ARM or once the commander has been silent for longer
+//    than the watchdog.
 //  - Order: a twist whose seq is not newer than the last one applied from the same controller is
 //    dropped (replayed, duplicated or reordered) and counted.
 //  - Stop: STOP latches zero velocity until the next ARM; DISARM does the same as an ordinary stop.
