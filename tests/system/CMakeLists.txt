@@ -26,7 +26,8 @@ set(system_tests
   teach_test 7807
   arm_default_scenario_test 7822
   arm_limits_test 7831
-  arm_command_safety_test 7832)
+  arm_command_safety_test 7832
+  arm_replay_test 7833)
 while(system_tests)
   list(POP_FRONT system_tests name port)
   add_test(NAME system.${name}
