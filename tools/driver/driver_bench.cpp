@@ -68,6 +68,52 @@ void driver_tick(benchmark::State& state) {
 }
 BENCHMARK(driver_tick)->Arg(0)->Arg(1);
 
+// Stopping from full speed (0.5 m/s along the optical axis's normal, and 1 rad/s about it, the
+// gate's defaults), in simulated time on the driver's own 1 kHz tick: range 0 after STOP, range 1
+// after the controller is lost (the watchdog first). Reported as counters; the timing is
+// incidental. Range 2 and 3: the same on the UR5e (camera motion through the joints).
+void stopping(benchmark::State& state) {
+  const bool lost = state.range(0) % 2 == 1;
+  const bool on_arm = state.range(0) >= 2;
+  const RobotModel robot = load_robot(default_robot_path());
+  const Twist full = (Twist() << 0.5, 0.0, 0.0, 0.0, 0.0, 1.0).finished();
+  double seconds = 0.0, metres = 0.0, radians = 0.0;
+  for (auto _ : state) {
+    CommandGate gate{CommandGateConfig{}};
+    ArmMotion arm(robot, robot.start_joints);
+    gate.on_command(DriverCommand::arm, kAnyController, 0);
+    std::int64_t now = 0, seq = 1;
+    auto tick = [&] {
+      now += 1'000'000;
+      const Twist& applied = gate.step(1e-3, now);
+      if (on_arm) arm.step(applied, 1e-3);
+    };
+    for (int i = 0; i < 1000; ++i) {  // 1 s at full speed: steady
+      if (i % 10 == 0) gate.on_twist({7, seq++, full}, now);
+      tick();
+    }
+    const std::int64_t last_twist = now - 1'000'000 * 9;  // the last one was sent 9 ticks ago
+    if (!lost) gate.on_command(DriverCommand::stop, 0, now);
+    const std::int64_t from = lost ? last_twist : now;
+    const Eigen::Isometry3d start = on_arm ? arm.T_world_camera() : Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d free = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 5000; ++i) {
+      tick();
+      if (!on_arm) free = integrate_twist(free, gate.applied(), 1e-3);
+      const bool rest = on_arm ? arm.velocity().isZero(0.0) && gate.at_rest() : gate.at_rest();
+      if (rest) break;
+    }
+    const Eigen::Isometry3d moved = on_arm ? Eigen::Isometry3d(start.inverse() * arm.T_world_camera()) : free;
+    seconds = static_cast<double>(now - from) * 1e-9;
+    metres = moved.translation().norm();
+    radians = Eigen::AngleAxisd(moved.linear()).angle();
+  }
+  state.counters["stop_s"] = seconds;
+  state.counters["stop_m"] = metres;
+  state.counters["stop_rad"] = radians;
+}
+BENCHMARK(stopping)->DenseRange(0, 3)->Iterations(1);
+
 }  // namespace
 }  // namespace esm
 
