@@ -63,6 +63,11 @@ void driver_tick(benchmark::State& state) {
     ++seq;
     now += 1'000'000;
     benchmark::DoNotOptimize(arm.step(gate.step(1e-3, now), 1e-3));
+    if (seq % 2000 == 0) {  // back to the start, so that the arm does not drift into another regime
+      state.PauseTiming();
+      arm = ArmMotion(robot, start);
+      state.ResumeTiming();
+    }
   }
   state.counters["kappa"] = arm.last_tick().condition_number;
 }
