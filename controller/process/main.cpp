@@ -21,16 +21,21 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "esm/data_files.hpp"
+#include "esm/channels.hpp"
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
-#include "esm/controller_status_t.hpp"
-#include "esm/driver_messages.hpp"
+#include "esm/driver_status_t.hpp"
 #include "esm/features_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/latest_value.hpp"
 #include "esm/lcm_url.hpp"
+#include "esm/log_reader.hpp"
 #include "esm/loop_statistics.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/process_main.hpp"
+#include "esm/publisher.hpp"
+#include "esm/rate_limited_log.hpp"
+#include "esm/receiver.hpp"
 #include "esm/stop_signal.hpp"
 
 namespace esm {
@@ -52,11 +57,12 @@ struct ProcessConfig {
   std::string scene = default_scene_path().string();
   Vector6d desired_pose = (Vector6d() << 0.0, 0.0, -1.0, 0.0, 0.0, 0.0).finished();
   int min_points = 4, max_points = 64;
+  int camera_id = 0;
   double converged_px = 0.5;
   int converged_frames = 10;
-  std::string features_channel = "FEATURES", twist_channel = "TWIST";
-  std::string status_channel = "CONTROLLER_STATUS", config_channel = "CONTROLLER_CONFIG";
-  std::string driver_status_channel = "DRIVER_STATUS";
+  std::string features_channel{channel::kFeatures}, twist_channel{channel::kTwist};
+  std::string status_channel{channel::kControllerStatus}, config_channel{channel::kControllerConfig};
+  std::string driver_status_channel{channel::kDriverStatus};
   bool realtime = false;
   int priority = 80;
   double duration = 0.0;
@@ -85,6 +91,7 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("scene", "scene file, for desired features from a pose", c.scene);
   flags.add("desired-pose", "desired T_world_camera: translation (m), rotation vector (rad)",
             std::span<double>(c.desired_pose.data(), 6), "TX,TY,TZ,RX,RY,RZ");
+  flags.add("camera-id", "the camera followed: features of any other camera_id are refused", c.camera_id);
   flags.add("min-points", "fewer matched points command zero", c.min_points);
   flags.add("max-points", "largest features message accepted", c.max_points);
   flags.add("converged-px", "px: the state is converged when every point is closer than this", c.converged_px);
@@ -99,29 +106,26 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
   if (auto code = flags.parse(argc, argv)) return code;
-  std::optional<std::string> problem;
-  if (!(c.rate > 0.0 && c.rate <= 1000.0)) problem = "--rate must be in (0, 1000] Hz";
-  else if (!(c.camera_rate > 0.0)) problem = "--camera-rate must be positive";
-  else if (!(c.stale_after >= 0.0)) problem = "--stale-after must be non-negative";
-  else if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) problem = "--status-rate must be in (0, --rate]";
-  else if (find_law<6>(c.law) == nullptr) problem = "unknown --law '" + c.law + "'; one of: " + law_names();
-  else if (c.realtime && !(c.priority >= 1 && c.priority <= 99)) problem = "--priority must be in 1..99";
-  else if (!(c.duration >= 0.0)) problem = "--duration must be non-negative";
-  if (problem) {
-    std::cerr << "esm-controller: " << *problem << "\n";
-    return 2;
+  if (!(c.rate > 0.0 && c.rate <= 1000.0)) throw std::invalid_argument("--rate must be in (0, 1000] Hz");
+  if (!(c.camera_rate > 0.0)) throw std::invalid_argument("--camera-rate must be positive");
+  if (!(c.stale_after >= 0.0 && c.stale_after <= kMaxStaleAfter)) {
+    throw std::invalid_argument("--stale-after must be in [0, " + std::to_string(kMaxStaleAfter) + "] s");
   }
+  if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) throw std::invalid_argument("--status-rate must be in (0, --rate]");
+  if (find_law<6>(c.law) == nullptr) throw std::invalid_argument("unknown --law '" + c.law + "'; one of: " + law_names());
+  if (c.realtime && !(c.priority >= 1 && c.priority <= 99)) throw std::invalid_argument("--priority must be in 1..99");
+  if (!(c.duration >= 0.0)) throw std::invalid_argument("--duration must be non-negative");
   return std::nullopt;
 }
 
 ControllerConfig logged_config(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("cannot read the LCM log '" + path + "'");
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
+  std::optional<controller_config_t> found;
+  for_each_event(path, [&found](const LogEvent& event) {
     controller_config_t msg;
-    if (e->datalen >= 8 && msg.decode(e->data, 0, e->datalen) >= 0) return config_from_message(msg);
-  }
-  throw std::runtime_error("no CONTROLLER_CONFIG message in '" + path + "'");
+    if (!found && decode_as(event, msg)) found = std::move(msg);
+  });
+  if (!found) throw std::runtime_error("no CONTROLLER_CONFIG message in '" + path + "'");
+  return config_from_message(*found);
 }
 
 // The one place where flags become the controller's configuration.
@@ -147,32 +151,6 @@ ControllerConfig controller_config(const ProcessConfig& c) {
   return config;
 }
 
-class FeatureInput {
- public:
-  FeatureInput(LatestValue<FeatureFrame>& latest, int max_points) : latest_(latest), max_points_(max_points) {}
-  void on_features(const lcm::ReceiveBuffer*, const std::string&, const features_t* msg) {
-    frame_from_message(*msg, monotonic_ns(), max_points_, latest_.write_slot());
-    latest_.publish();
-  }
-
- private:
-  LatestValue<FeatureFrame>& latest_;
-  int max_points_;
-};
-
-// Whether the robot driver reports a latched STOP (DRIVER_STATUS), set on the LCM thread.
-class DriverStopInput {
- public:
-  void on_status(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    if (decode(rbuf->data, rbuf->data_size, status_) == DecodeProblem::none) stopped_.store(status_.stopped != 0);
-  }
-  bool stopped() const { return stopped_.load(); }
-
- private:
-  driver_status_t status_;
-  std::atomic<bool> stopped_{false};
-};
-
 void go_realtime(int priority) {
   const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
   if (!locked) {
@@ -189,46 +167,34 @@ void go_realtime(int priority) {
   if (locked && err == 0) std::cerr << "esm-controller: loop at SCHED_FIFO priority " << priority << ", memory locked\n";
 }
 
-// A publisher that encodes into a buffer made once, so publishing allocates nothing.
-template <typename Message>
-class Encoder {
- public:
-  explicit Encoder(int capacity) : buffer_(static_cast<std::size_t>(capacity)) {}
-  void publish(lcm::LCM& lcm, const std::string& channel, const Message& msg) {
-    const int size = msg.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
-    if (size > 0) lcm.publish(channel, buffer_.data(), static_cast<unsigned>(size));
-  }
-
- private:
-  std::vector<std::uint8_t> buffer_;
-};
-
 int run(const ProcessConfig& pc) {
-  ControllerConfig config;
-  try {
-    config = controller_config(pc);
-  } catch (const std::exception& e) {
-    std::cerr << "esm-controller: " << e.what() << "\n";
-    return 1;
-  }
-  if (auto problem = validate(config)) {
-    std::cerr << "esm-controller: " << *problem << "\n";
-    return 2;
-  }
+  const ControllerConfig config = controller_config(pc);
+  validate(config);
   lcm::LCM lcm(pc.lcm_url);
-  if (!lcm.good()) {
-    std::cerr << "esm-controller: cannot open LCM at '" << pc.lcm_url << "'\n";
-    return 1;
-  }
+  require_good(lcm, pc.lcm_url);
   const std::int64_t controller_id = realtime_us();
   const controller_config_t config_msg = config_message(config, controller_id, controller_id);
   ControllerCore core(config);
 
   auto latest = std::make_unique<LatestValue<FeatureFrame>>();
-  FeatureInput input(*latest, config.max_points);
-  lcm.subscribe(pc.features_channel, &FeatureInput::on_features, &input);
-  DriverStopInput driver;
-  lcm.subscribe(pc.driver_status_channel, &DriverStopInput::on_status, &driver);
+  const int max_points = config.max_points;
+  NewFrameFilter new_frames(pc.camera_id);
+  std::atomic<std::int64_t> frames_refused{0};
+  RateLimitedLog refusals("esm-controller");
+  Receiver<features_t> features(lcm, pc.features_channel, "esm-controller", [&](const features_t& msg) {
+    if (const auto verdict = new_frames.check(msg.camera_id, msg.seq, msg.utime); verdict != NewFrameFilter::Verdict::accepted) {
+      frames_refused.store(new_frames.refused(), std::memory_order_relaxed);
+      refusals.report("features seq " + std::to_string(msg.seq) + " not stepped: " + std::string(describe(verdict)),
+                      monotonic_ns());
+      return;
+    }
+    frame_from_message(msg, monotonic_ns(), max_points, latest->write_slot());
+    latest->publish();
+  });
+  // While the robot driver reports a latched STOP, the loop commands zero.
+  std::atomic<bool> driver_stopped_flag{false};
+  Receiver<driver_status_t> driver_status(lcm, pc.driver_status_channel, "esm-controller",
+                                          [&](const driver_status_t& m) { driver_stopped_flag.store(m.stopped != 0); });
   install_stop_handlers();
   std::atomic<bool> running{true};
   std::thread lcm_thread([&lcm, &running] {
@@ -239,14 +205,14 @@ int run(const ProcessConfig& pc) {
   twist_t twist{};
   twist.controller_id = controller_id;
   twist.law = config.servo.law->info.name;
-  Encoder<twist_t> twist_out(twist.getEncodedSize());
+  Publisher<twist_t> twist_out(lcm, pc.twist_channel, twist.getEncodedSize());
   controller_status_t status{};
   status.controller_id = controller_id;
   status.law = twist.law;
   status.message.reserve(128);
   status.period_nominal = 1.0 / pc.rate;
-  Encoder<controller_status_t> status_out(status.getEncodedSize() + 128);
-  Encoder<controller_config_t> config_out(config_msg.getEncodedSize());
+  Publisher<controller_status_t> status_out(lcm, pc.status_channel, status.getEncodedSize() + 128);
+  Publisher<controller_config_t> config_out(lcm, pc.config_channel, config_msg.getEncodedSize());
 
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / pc.rate));
   const int status_every = std::max(1, static_cast<int>(std::lround(pc.rate / pc.status_rate)));
@@ -256,7 +222,7 @@ int run(const ProcessConfig& pc) {
   std::cerr << "esm-controller: " << config.servo.law->info.name << ", " << config.desired.size()
             << " desired points, loop " << pc.rate << " Hz, stale after " << config.stale_after << " s, id "
             << controller_id << "\n";
-  config_out.publish(lcm, pc.config_channel, config_msg);
+  config_out.publish(config_msg);
 
   const std::int64_t start_ns = monotonic_ns();
   PeriodicSchedule schedule(period_ns, start_ns);
@@ -271,12 +237,12 @@ int run(const ProcessConfig& pc) {
     have_frame = latest->take() || have_frame;
     const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
     fill_twist_message(tick, realtime_us(), seq, twist);
-    const bool driver_stopped = driver.stopped();
+    const bool driver_stopped = driver_stopped_flag.load();
     if (driver_stopped) {
       for (int i = 0; i < 3; ++i) twist.v[i] = twist.omega[i] = 0.0;
       twist.status = twist_t::STATUS_DRIVER_STOPPED;
     }
-    twist_out.publish(lcm, pc.twist_channel, twist);
+    twist_out.publish(twist);
     if (driver_stopped != was_driver_stopped) {
       was_driver_stopped = driver_stopped;
       std::fprintf(stderr, "esm-controller: %s\n", driver_stopped ? "the driver reports STOP: stopped, commanding zero"
@@ -292,33 +258,17 @@ int run(const ProcessConfig& pc) {
     }
     if (seq % status_every == 0) {
       const LoopSummary s = stats.take();
-      const StepResult& step = *tick.step;
-      status.utime = twist.utime;
-      status.state = driver_stopped ? controller_status_t::STATE_STOPPED : static_cast<std::int8_t>(tick.state);
-      status.twist_status = twist.status;
-      const std::string_view words =
-          driver_stopped ? std::string_view("the robot driver reports STOP: commanding zero until it is re-armed")
-          : step.problem != FrameProblem::none && tick.status != TwistStatus::stale ? describe(step.problem)
-                                                                                    : describe(tick.status);
-      status.message.assign(words.data(), words.size());
-      status.features_seq = step.features_seq;
-      status.features_age = tick.features_age;
-      status.error_norm = step.error_norm;
-      status.error_px_max = step.error_px_max;
-      status.error_px_rms = step.error_px_rms;
-      status.points_seen = step.points_seen;
-      status.points_used = step.points_used;
-      status.ticks = seq + 1;
-      status.period_mean = s.period_mean;
-      status.period_min = s.period_min;
-      status.period_max = s.period_max;
-      status.jitter_p99 = s.jitter_p99;
-      status.deadline_misses = schedule.missed();
-      status.step_time_mean = s.step_time_mean;
-      status.step_time_max = s.step_time_max;
-      status_out.publish(lcm, pc.status_channel, status);
+      fill_status_message(tick, s,
+                          {seq + 1, schedule.missed(), frames_refused.load(std::memory_order_relaxed), features.refused()},
+                          twist.utime, status);
+      if (driver_stopped) {
+        status.state = controller_status_t::STATE_STOPPED;
+        status.twist_status = twist.status;
+        status.message = "the robot driver reports STOP: commanding zero until it is re-armed";
+      }
+      status_out.publish(status);
     }
-    if (seq % config_every == 0 && seq > 0) config_out.publish(lcm, pc.config_channel, config_msg);
+    if (seq % config_every == 0 && seq > 0) config_out.publish(config_msg);
     const std::int64_t done_ns = monotonic_ns();
     if (seq > 0) stats.record(static_cast<double>(wake_ns - last_wake_ns) * 1e-9, static_cast<double>(done_ns - wake_ns) * 1e-9);
     last_wake_ns = wake_ns;
@@ -329,7 +279,7 @@ int run(const ProcessConfig& pc) {
   stop.step = &core.last_step();
   stop.status = stop.step->features_seq >= 0 ? TwistStatus::stale : TwistStatus::no_features;
   fill_twist_message(stop, realtime_us(), seq, twist);
-  twist_out.publish(lcm, pc.twist_channel, twist);
+  twist_out.publish(twist);
   std::cerr << "esm-controller: stopped after " << seq << " ticks, " << schedule.missed() << " deadline misses, final "
             << describe(last_state) << " at " << core.last_step().error_px_max << " px\n";
   running.store(false);
@@ -341,7 +291,9 @@ int run(const ProcessConfig& pc) {
 }  // namespace esm
 
 int main(int argc, char** argv) {
-  esm::ProcessConfig config;
-  if (auto code = esm::parse(argc, argv, config)) return *code;
-  return esm::run(config);
+  return esm::run_main("esm-controller", [&] {
+    esm::ProcessConfig config;
+    if (auto code = esm::parse(argc, argv, config)) return *code;
+    return esm::run(config);
+  });
 }

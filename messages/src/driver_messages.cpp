@@ -1,9 +1,7 @@
 #include "esm/driver_messages.hpp"
 
 #include <cstdio>
-#include <exception>
-
-#include "esm/wire_check.hpp"
+#include <algorithm>
 
 namespace esm {
 
@@ -22,66 +20,6 @@ static_assert(static_cast<int>(MotionCondition::joint_limit_slowing) == joint_st
 static_assert(static_cast<int>(MotionCondition::joint_limit_stopped) == joint_state_t::CONDITION_JOINT_LIMIT_STOPPED);
 static_assert(static_cast<int>(MotionCondition::singularity_slowing) == joint_state_t::CONDITION_SINGULARITY_SLOWING);
 static_assert(static_cast<int>(MotionCondition::singularity_stopped) == joint_state_t::CONDITION_SINGULARITY_STOPPED);
-
-namespace {
-
-constexpr std::size_t kHash = 8;
-
-template <typename Message>
-DecodeProblem checked_decode(bool layout_ok, const void* data, std::size_t size, Message& out) {
-  if (!layout_ok) return DecodeProblem::malformed;
-  try {
-    return out.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size) ? DecodeProblem::none
-                                                                                 : DecodeProblem::wrong_type;
-  } catch (const std::exception&) {
-    return DecodeProblem::exception;
-  }
-}
-
-constexpr bool fits_int(std::size_t size) { return size < (1u << 30); }
-
-}  // namespace
-
-std::string_view describe(DecodeProblem problem) {
-  switch (problem) {
-    case DecodeProblem::none: return "decoded";
-    case DecodeProblem::malformed: return "malformed: the layout does not match the packet's length";
-    case DecodeProblem::wrong_type: return "not this message type (hash or counts)";
-    case DecodeProblem::exception: return "the decoder threw";
-  }
-  return "unknown decode problem";
-}
-
-DecodeProblem decode(const void* data, std::size_t size, twist_t& out) {
-  WireCheck w(data, size);
-  // hash, utime, seq, controller_id, features_seq, features_utime, v, omega; law; status.
-  w.skip(kHash + 5 * 8 + 6 * 8).string().skip(1);
-  return checked_decode(fits_int(size) && w.exact(), data, size, out);
-}
-
-DecodeProblem decode(const void* data, std::size_t size, driver_command_t& out) {
-  WireCheck w(data, size);
-  w.skip(kHash + 8 + 8 + 1 + 8).string();  // hash, utime, seq, command, controller_id; sender
-  return checked_decode(fits_int(size) && w.exact(), data, size, out);
-}
-
-DecodeProblem decode(const void* data, std::size_t size, driver_status_t& out) {
-  WireCheck w(data, size);
-  // hash, utime, seq; driver; state, armed, stopped, watchdog, armed_for, commander_id, v, omega,
-  // watchdog_timeout, 6 limits, 12 counters, condition, limiting_joint; message.
-  w.skip(kHash + 8 + 8).string().skip(4 + 8 + 8 + 24 + 24 + 8 + 6 * 8 + 12 * 8 + 1 + 4).string();
-  return checked_decode(fits_int(size) && w.exact(), data, size, out);
-}
-
-DecodeProblem decode(const void* data, std::size_t size, joint_state_t& out) {
-  WireCheck w(data, size);
-  w.skip(kHash + 8 + 8);
-  const std::int32_t n = w.count(kMaxJoints);
-  // position[n], velocity[n], flange_position, flange_orientation, condition, limiting_joint,
-  // condition_number, speed_scale.
-  w.skip(2 * 8 * static_cast<std::size_t>(n) + 24 + 32 + 1 + 4 + 8 + 8);
-  return checked_decode(fits_int(size) && w.exact(), data, size, out);
-}
 
 TwistCommand twist_command(const twist_t& msg) {
   TwistCommand c;

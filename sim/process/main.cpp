@@ -15,7 +15,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "esm/arm_motion.hpp"
-#include "esm/camera_pose_t.hpp"
+#include "esm/camera_pose_message.hpp"
 #include "esm/channels.hpp"
 #include "esm/command_gate.hpp"
 #include "esm/data_files.hpp"
@@ -23,6 +23,9 @@
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/process_main.hpp"
+#include "esm/publisher.hpp"
+#include "esm/receiver.hpp"
 #include "esm/scene.hpp"
 #include "esm/stop_signal.hpp"
 #include "esm/visibility_monitor.hpp"
@@ -48,6 +51,16 @@ struct SimConfig {
   std::string joint_channel{channel::kJointState}, command_channel{channel::kDriverCommand};
   std::string status_channel{channel::kDriverStatus};
 };
+
+void validate(const SimConfig& c) {
+  if (!(c.rate > 0.0 && c.rate <= 10000.0)) throw std::invalid_argument("--rate must be in (0, 10000] Hz");
+  if (!(c.publish_rate > 0.0 && c.publish_rate <= c.rate)) throw std::invalid_argument("--publish-rate must be in (0, --rate]");
+  if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) throw std::invalid_argument("--status-rate must be in (0, --rate]");
+  if (!(c.margin_px >= 0.0)) throw std::invalid_argument("--margin-px must be non-negative");
+  if (!(c.duration >= 0.0)) throw std::invalid_argument("--duration must be non-negative");
+  if (!c.robot.empty() && !c.robot_file.empty()) throw std::invalid_argument("give --robot or --robot-file, not both");
+  validate(c.gate);
+}
 
 std::optional<int> parse(int argc, char** argv, SimConfig& c) {
   FlagParser flags("esm-sim",
@@ -82,63 +95,9 @@ std::optional<int> parse(int argc, char** argv, SimConfig& c) {
   flags.add("command-channel", "channel of ARM / DISARM / STOP", c.command_channel);
   flags.add("status-channel", "channel of the driver status", c.status_channel);
   if (auto code = flags.parse(argc, argv)) return code;
-  std::optional<std::string> problem;
-  if (!(c.rate > 0.0 && c.rate <= 10000.0)) problem = "--rate must be in (0, 10000] Hz";
-  else if (!(c.publish_rate > 0.0 && c.publish_rate <= c.rate)) problem = "--publish-rate must be in (0, --rate]";
-  else if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) problem = "--status-rate must be in (0, --rate]";
-  else if (!(c.margin_px >= 0.0)) problem = "--margin-px must be non-negative";
-  else if (!(c.duration >= 0.0)) problem = "--duration must be non-negative";
-  else if (!c.robot.empty() && !c.robot_file.empty()) problem = "give --robot or --robot-file, not both";
-  if (!problem) {
-    try {
-      validate(c.gate);
-    } catch (const std::invalid_argument& e) {
-      problem = e.what();
-    }
-  }
-  if (problem) {
-    std::cerr << "esm-sim: " << *problem << "\n";
-    return 2;
-  }
+  validate(c);
   return std::nullopt;
 }
-
-// The LCM side of the driver: decodes safely, hands twists and commands to the gate at the
-// receiver's monotonic time, and counts what did not decode.
-class DriverInput {
- public:
-  explicit DriverInput(CommandGate& gate) : gate_(gate) {}
-  void on_twist(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    if (decode(rbuf->data, rbuf->data_size, twist_) != DecodeProblem::none) {
-      ++malformed_;
-      return;
-    }
-    gate_.on_twist(twist_command(twist_), monotonic_ns());
-  }
-  void on_command(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    const std::optional<DriverCommand> command =
-        decode(rbuf->data, rbuf->data_size, command_) == DecodeProblem::none ? driver_command(command_) : std::nullopt;
-    if (!command) {
-      ++malformed_;
-      std::cerr << "esm-sim: refused a malformed DRIVER_COMMAND\n";
-      return;
-    }
-    gate_.on_command(*command, command_.controller_id, monotonic_ns());
-    std::cerr << "esm-sim: " << describe(*command) << " from '" << command_.sender << "'";
-    if (*command == DriverCommand::arm) {
-      std::cerr << " for " << (command_.controller_id == kAnyController ? std::string("the first controller heard")
-                                                                         : "controller " + std::to_string(command_.controller_id));
-    }
-    std::cerr << "\n";
-  }
-  std::int64_t malformed() const { return malformed_; }
-
- private:
-  CommandGate& gate_;
-  twist_t twist_;
-  driver_command_t command_;
-  std::int64_t malformed_ = 0;
-};
 
 // The body the gate moves: the free camera, or the arm through its joints.
 struct Body {
@@ -173,48 +132,33 @@ Body make_body(const SimConfig& c) {
   return body;
 }
 
-camera_pose_t pose_message(const Body& body, bool watchdog, std::int64_t utime, std::int64_t seq) {
-  camera_pose_t m{};
-  m.utime = utime;
-  m.seq = seq;
-  const Eigen::Isometry3d T = body.T_world_camera();
-  const Eigen::Quaterniond q(T.rotation());
-  for (int i = 0; i < 3; ++i) {
-    m.position[i] = T.translation()(i);
-    m.v[i] = body.camera_twist()(i);
-    m.omega[i] = body.camera_twist()(3 + i);
-  }
-  m.orientation[0] = q.w();
-  m.orientation[1] = q.x();
-  m.orientation[2] = q.y();
-  m.orientation[3] = q.z();
-  m.watchdog = watchdog;
-  return m;
-}
-
 int run(const SimConfig& c) {
-  Scene scene;
-  Body body;
-  try {
-    scene = load_scene(c.scene);
-    body = make_body(c);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "esm-sim: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "esm-sim: " << e.what() << "\n";
-    return 1;
-  }
+  const Scene scene = load_scene(c.scene);
+  Body body = make_body(c);
   lcm::LCM lcm(c.lcm_url);
-  if (!lcm.good()) {
-    std::cerr << "esm-sim: cannot open LCM at '" << c.lcm_url << "'\n";
-    return 1;
-  }
+  require_good(lcm, c.lcm_url);
   CommandGate gate(c.gate);
   if (c.arm) gate.on_command(DriverCommand::arm, kAnyController, monotonic_ns());
-  DriverInput input(gate);
-  lcm.subscribe(c.twist_channel, &DriverInput::on_twist, &input);
-  lcm.subscribe(c.command_channel, &DriverInput::on_command, &input);
+  // Twists and commands reach the gate at the receiver's monotonic time; packets that do not decode
+  // are refused by Receiver and counted in DRIVER_STATUS.
+  Receiver<twist_t> twists(lcm, c.twist_channel, "esm-sim",
+                           [&gate](const twist_t& m) { gate.on_twist(twist_command(m), monotonic_ns()); });
+  Receiver<driver_command_t> commands(lcm, c.command_channel, "esm-sim", [&gate](const driver_command_t& m) {
+    const std::optional<DriverCommand> command = driver_command(m);
+    if (!command) {
+      std::cerr << "esm-sim: refused DRIVER_COMMAND with the unknown command " << int(m.command) << " from '" << m.sender
+                << "'\n";
+      return;
+    }
+    gate.on_command(*command, m.controller_id, monotonic_ns());
+    std::cerr << "esm-sim: " << describe(*command) << " from '" << m.sender << "'";
+    if (*command == DriverCommand::arm) {
+      std::cerr << " for " << (m.controller_id == kAnyController ? std::string("the first controller heard")
+                                                                  : "controller " + std::to_string(m.controller_id));
+    }
+    std::cerr << "\n";
+  });
+  const auto malformed = [&] { return twists.refused() + commands.refused(); };
   VisibilityMonitor monitor(scene, c.margin_px);
   install_stop_handlers();
 
@@ -222,6 +166,13 @@ int run(const SimConfig& c) {
   driver_status_t status{};
   status.driver = body.arm ? body.arm->robot().name + "-sim" : "free-camera";
   status.message.reserve(192);
+  // Buffers made once, so that publishing allocates nothing: a pose, six joints, the longest status.
+  Publisher<camera_pose_t> pose_out(lcm, c.pose_channel, camera_pose_t{}.getEncodedSize());
+  joints.n = kArmJoints;
+  joints.position.resize(kArmJoints);
+  joints.velocity.resize(kArmJoints);
+  Publisher<joint_state_t> joints_out(lcm, c.joint_channel, joints.getEncodedSize());
+  Publisher<driver_status_t> status_out(lcm, c.status_channel, status.getEncodedSize() + 256);
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / c.rate));
   const int publish_every = std::max(1, static_cast<int>(std::lround(c.rate / c.publish_rate)));
   const int status_every = std::max(1, static_cast<int>(std::lround(c.rate / c.status_rate)));
@@ -255,8 +206,9 @@ int run(const SimConfig& c) {
     }
     if (tick % publish_every == 0) {
       const std::int64_t utime = realtime_us();
-      const camera_pose_t pose = pose_message(body, gate.state() == GateState::watchdog, utime, pose_seq);
-      lcm.publish(c.pose_channel, &pose);
+      const camera_pose_t pose =
+          camera_pose_message(body.T_world_camera(), body.camera_twist(), gate.state() == GateState::watchdog, utime, pose_seq);
+      pose_out.publish(pose);
       if (body.arm) {
         const ArmMotion& arm = *body.arm;
         const ArmTick& t = arm.last_tick();
@@ -264,7 +216,7 @@ int run(const SimConfig& c) {
                           std::span<const double>(arm.velocity().data(), kArmJoints), arm.T_base_flange(), t.condition,
                           t.limiting_joint, t.condition_number, t.speed_scale},
                          utime, pose_seq, joints);
-        lcm.publish(c.joint_channel, &joints);
+        joints_out.publish(joints);
       }
       ++pose_seq;
       for (const VisibilityChange& change : monitor.update(body.T_world_camera())) {
@@ -272,9 +224,9 @@ int run(const SimConfig& c) {
       }
     }
     if (tick % status_every == 0) {
-      fill_driver_status(gate, body.condition(), body.limiting_joint(), input.malformed(), realtime_us(), status_seq++,
+      fill_driver_status(gate, body.condition(), body.limiting_joint(), malformed(), realtime_us(), status_seq++,
                          status);
-      lcm.publish(c.status_channel, &status);
+      status_out.publish(status);
     }
     if (c.duration > 0.0 && static_cast<double>(now_ns - start_ns) * 1e-9 >= c.duration) break;
   }
@@ -284,7 +236,7 @@ int run(const SimConfig& c) {
             << n.count(TwistVerdict::not_armed) << ", stopped " << n.count(TwistVerdict::stopped) << ", other controller "
             << n.count(TwistVerdict::other_controller) << ", stale seq " << n.count(TwistVerdict::stale_seq)
             << ", non-finite " << n.count(TwistVerdict::non_finite) << ", absurd " << n.count(TwistVerdict::absurd)
-            << "), malformed packets " << input.malformed() << ", watchdog trips " << n.watchdog_trips
+            << "), malformed packets " << malformed() << ", watchdog trips " << n.watchdog_trips
             << ", corners gone behind " << monitor.went_behind() << ", out of view " << monitor.went_outside()
             << ", missed ticks " << schedule.missed() << "\n";
   return 0;
@@ -294,7 +246,9 @@ int run(const SimConfig& c) {
 }  // namespace esm
 
 int main(int argc, char** argv) {
-  esm::SimConfig config;
-  if (auto code = esm::parse(argc, argv, config)) return *code;
-  return esm::run(config);
+  return esm::run_main("esm-sim", [&] {
+    esm::SimConfig config;
+    if (auto code = esm::parse(argc, argv, config)) return *code;
+    return esm::run(config);
+  });
 }

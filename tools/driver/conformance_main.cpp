@@ -28,6 +28,7 @@
 #include "esm/driver_messages.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/process_clock.hpp"
+#include "esm/safe_decode.hpp"
 
 namespace esm {
 namespace {
@@ -105,13 +106,19 @@ class Bus {
  private:
   void on_status(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     driver_status_t s;
-    if (decode(rbuf->data, rbuf->data_size, s) != DecodeProblem::none) return;
+    if (safe_decode(std::span<const std::uint8_t>(static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size), s) !=
+        DecodeStatus::ok) {
+      return;
+    }
     status = s;
     ++statuses;
   }
   void on_pose(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     camera_pose_t p;
-    if (rbuf->data_size > (1u << 20) || p.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
+    if (safe_decode(std::span<const std::uint8_t>(static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size), p) !=
+        DecodeStatus::ok) {
+      return;
+    }
     PoseSample s{p.utime, Twist(), Eigen::Vector3d(p.position[0], p.position[1], p.position[2])};
     s.twist << p.v[0], p.v[1], p.v[2], p.omega[0], p.omega[1], p.omega[2];
     poses.push_back(s);

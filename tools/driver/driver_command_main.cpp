@@ -15,7 +15,7 @@
 #include "esm/flag_parser.hpp"
 #include "esm/lcm_url.hpp"
 #include "esm/process_clock.hpp"
-#include "esm/wire_check.hpp"
+#include "esm/safe_decode.hpp"
 
 namespace esm {
 namespace {
@@ -31,6 +31,10 @@ struct Config {
   std::string sender = "esm-driver-command";
 };
 
+std::span<const std::uint8_t> bytes(const lcm::ReceiveBuffer* rbuf) {
+  return {static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size};
+}
+
 struct Listener {
   std::optional<driver_status_t> status;
   std::optional<std::int64_t> twist_controller;
@@ -39,22 +43,18 @@ struct Listener {
 
   void on_status(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     driver_status_t s;
-    if (decode(rbuf->data, rbuf->data_size, s) == DecodeProblem::none) status = s;
+    if (safe_decode(bytes(rbuf), s) == DecodeStatus::ok) status = s;
   }
   void on_twist(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     twist_t t;
-    if (decode(rbuf->data, rbuf->data_size, t) == DecodeProblem::none && t.controller_id != kAnyController) {
+    if (safe_decode(bytes(rbuf), t) == DecodeStatus::ok && t.controller_id != kAnyController) {
       twist_controller = t.controller_id;
     }
   }
   // Valid: at least min_points points, every one finite and in front of the camera.
   void on_features(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    WireCheck w(rbuf->data, rbuf->data_size);
-    w.skip(8 + 8 + 8 + 4);
-    const std::int32_t n = w.count(4096);
-    w.skip(static_cast<std::size_t>(n) * (4 + 1 + 5 * 8));
     features_t f;
-    if (!w.exact() || f.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
+    if (safe_decode(bytes(rbuf), f) != DecodeStatus::ok) return;
     if (f.n < min_points) return;
     for (const feature_point_t& p : f.points) {
       if (!(std::isfinite(p.u) && std::isfinite(p.v) && std::isfinite(p.x) && std::isfinite(p.y) && p.z > 0.0)) return;

@@ -1,6 +1,8 @@
 // esm-log2csv: each channel of an LCM log to DIR/<CHANNEL>.csv, one row per message (per point for
 // features), doubles with 17 significant digits so that nothing is lost. Types are recognised by
-// their hash; channels of other types are counted and skipped.
+// their hash; channels of other types are counted and skipped. File names come from channel names,
+// which anyone on the bus can choose: a name that is not a plain file name is refused, not followed.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,12 +15,14 @@
 #include "esm/camera_pose_t.hpp"
 #include "esm/controller_config_t.hpp"
 #include "esm/controller_status_t.hpp"
-#include "esm/driver_messages.hpp"
+#include "esm/driver_command_t.hpp"
+#include "esm/driver_status_t.hpp"
+#include "esm/joint_state_t.hpp"
 #include "esm/features_t.hpp"
 #include "esm/flag_parser.hpp"
-#include "esm/image_t.hpp"
+#include "esm/image_message.hpp"
+#include "esm/log_reader.hpp"
 #include "esm/twist_t.hpp"
-#include "log_reader.hpp"
 
 namespace esm {
 namespace {
@@ -49,18 +53,33 @@ class Row {
   std::string text_;
 };
 
+// Letters, digits, '_', '-' and '.', not starting with '.': never a path, never hidden.
+bool safe_file_stem(const std::string& channel) {
+  if (channel.empty() || channel.front() == '.') return false;
+  for (const char c : channel) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  }
+  return true;
+}
+
 class Exporter {
  public:
   Exporter(std::filesystem::path dir, std::string images_dir) : dir_(std::move(dir)), images_(std::move(images_dir)) {}
 
-  void add(const lcm::LogEvent& e) {
+  void add(const LogEvent& e) {
+    if (!safe_file_stem(e.channel)) {
+      ++unsafe_[e.channel];
+      return;
+    }
     if (features_t m; decode_as(e, m)) return features(e, m);
     if (twist_t m; decode_as(e, m)) return twist(e, m);
     if (camera_pose_t m; decode_as(e, m)) return pose(e, m);
     if (controller_status_t m; decode_as(e, m)) return status(e, m);
     if (controller_config_t m; decode_as(e, m)) return config(e, m);
     if (image_t m; decode_as(e, m)) return image(e, m);
-    if (add_driver_message(e)) return;
+    if (joint_state_t m; decode_as(e, m)) return joint_state(e, m);
+    if (driver_status_t m; decode_as(e, m)) return driver_status(e, m);
+    if (driver_command_t m; decode_as(e, m)) return driver_command(e, m);
     ++skipped_[e.channel];
   }
 
@@ -71,6 +90,13 @@ class Exporter {
     }
     for (const auto& [channel, n] : skipped_) {
       std::cerr << "esm-log2csv: " << channel << ": " << n << " messages of an unknown type, skipped\n";
+    }
+    for (const auto& [channel, n] : unsafe_) {
+      std::cerr << "esm-log2csv: refused " << n << " messages on a channel whose name is not a plain file name ("
+                << channel.size() << " bytes, e.g. a path): not exported\n";
+    }
+    for (const auto& [why, n] : bad_images_) {
+      std::cerr << "esm-log2csv: " << n << " images not written as PGM: " << why << "\n";
     }
   }
 
@@ -91,7 +117,7 @@ class Exporter {
     ++rows_[channel];
   }
 
-  void features(const lcm::LogEvent& e, const features_t& m) {
+  void features(const LogEvent& e, const features_t& m) {
     static const char* header = "log_utime,utime,seq,camera_id,n,i,tag_id,corner,u,v,x,y,z";
     if (m.points.empty()) {
       Row r;
@@ -107,20 +133,20 @@ class Exporter {
       write(e.channel, header, r);
     }
   }
-  void twist(const lcm::LogEvent& e, const twist_t& m) {
+  void twist(const LogEvent& e, const twist_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << m.controller_id << m.features_seq << m.features_utime << m.v[0] << m.v[1]
       << m.v[2] << m.omega[0] << m.omega[1] << m.omega[2] << m.law << int(m.status);
     write(e.channel, "log_utime,utime,seq,controller_id,features_seq,features_utime,vx,vy,vz,wx,wy,wz,law,status", r);
   }
-  void pose(const lcm::LogEvent& e, const camera_pose_t& m) {
+  void pose(const LogEvent& e, const camera_pose_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << m.position[0] << m.position[1] << m.position[2] << m.orientation[0]
       << m.orientation[1] << m.orientation[2] << m.orientation[3] << m.v[0] << m.v[1] << m.v[2] << m.omega[0]
       << m.omega[1] << m.omega[2] << int(m.watchdog);
     write(e.channel, "log_utime,utime,seq,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,watchdog", r);
   }
-  void status(const lcm::LogEvent& e, const controller_status_t& m) {
+  void status(const LogEvent& e, const controller_status_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.controller_id << int(m.state) << m.law << int(m.twist_status) << m.message
       << m.features_seq << m.features_age << m.error_norm << m.error_px_max << m.error_px_rms << int(m.points_seen)
@@ -132,7 +158,7 @@ class Exporter {
           "jitter_p99,deadline_misses,step_time_mean,step_time_max",
           r);
   }
-  void config(const lcm::LogEvent& e, const controller_config_t& m) {
+  void config(const LogEvent& e, const controller_config_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.controller_id << m.law << m.gain << int(m.adaptive_gain) << m.gain_at_zero
       << m.gain_at_infinity << m.gain_slope << int(m.saturate) << m.max_linear << m.max_angular << m.pinv_threshold
@@ -149,12 +175,16 @@ class Exporter {
       write(e.channel + ".desired", "log_utime,controller_id,tag_id,corner,u,v,x,y,z", d);
     }
   }
-  void image(const lcm::LogEvent& e, const image_t& m) {
+  void image(const LogEvent& e, const image_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << int(m.camera_id) << int(m.width) << int(m.height) << int(m.stride)
       << int(m.pixel_format) << int(m.size);
     write(e.channel, "log_utime,utime,seq,camera_id,width,height,stride,pixel_format,size", r);
-    if (images_.empty() || m.pixel_format != image_t::PIXEL_FORMAT_GRAY8) return;
+    if (images_.empty()) return;
+    if (std::string problem = image_problem(m); !problem.empty() || m.pixel_format != image_t::PIXEL_FORMAT_GRAY8) {
+      ++bad_images_[problem.empty() ? "not GRAY8" : problem];
+      return;
+    }
     const auto path = std::filesystem::path(images_) / (e.channel + "_" + std::to_string(m.seq) + ".pgm");
     std::ofstream pgm(path, std::ios::binary);
     pgm << "P5\n" << m.width << " " << m.height << "\n255\n";
@@ -163,54 +193,48 @@ class Exporter {
     }
   }
 
-  // The driver's messages, through their layout-checked decode (a log is not trusted either).
-  bool add_driver_message(const lcm::LogEvent& e) {
-    const auto size = static_cast<std::size_t>(e.datalen);
-    if (joint_state_t m; decode(e.data, size, m) == DecodeProblem::none) {
-      Row r;
-      r << e.timestamp << m.utime << m.seq << int(m.n);
-      for (int i = 0; i < m.n; ++i) r << m.position[static_cast<std::size_t>(i)];
-      for (int i = 0; i < m.n; ++i) r << m.velocity[static_cast<std::size_t>(i)];
-      for (double x : m.flange_position) r << x;
-      for (double x : m.flange_orientation) r << x;
-      r << int(m.condition) << int(m.limiting_joint) << m.condition_number << m.speed_scale;
-      std::string header = "log_utime,utime,seq,n";
-      for (const char* field : {"q", "qd"}) {
-        for (int i = 0; i < m.n; ++i) header.append(",").append(field).append(std::to_string(i));
-      }
-      header += ",fx,fy,fz,fqw,fqx,fqy,fqz,condition,limiting_joint,condition_number,speed_scale";
-      write(e.channel, header.c_str(), r);
-      return true;
+  void joint_state(const LogEvent& e, const joint_state_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << int(m.n);
+    for (double q : m.position) r << q;
+    for (double qd : m.velocity) r << qd;
+    for (double x : m.flange_position) r << x;
+    for (double x : m.flange_orientation) r << x;
+    r << int(m.condition) << int(m.limiting_joint) << m.condition_number << m.speed_scale;
+    std::string header = "log_utime,utime,seq,n";
+    for (const char* field : {"q", "qd"}) {
+      for (int i = 0; i < m.n; ++i) header.append(",").append(field).append(std::to_string(i));
     }
-    if (driver_status_t m; decode(e.data, size, m) == DecodeProblem::none) {
-      Row r;
-      r << e.timestamp << m.utime << m.seq << m.driver << int(m.state) << int(m.armed) << int(m.stopped)
-        << int(m.watchdog) << m.armed_for << m.commander_id << m.v[0] << m.v[1] << m.v[2] << m.omega[0] << m.omega[1]
-        << m.omega[2] << m.watchdog_timeout << m.twists_accepted << m.refused_not_armed << m.refused_stopped
-        << m.refused_other_controller << m.refused_stale_seq << m.refused_non_finite << m.refused_absurd
-        << m.refused_malformed << m.saturated << m.watchdog_trips << m.takeovers << m.commands << int(m.condition)
-        << int(m.limiting_joint) << m.message;
-      write(e.channel,
-            "log_utime,utime,seq,driver,state,armed,stopped,watchdog,armed_for,commander_id,vx,vy,vz,wx,wy,wz,"
-            "watchdog_timeout,twists_accepted,refused_not_armed,refused_stopped,refused_other_controller,"
-            "refused_stale_seq,refused_non_finite,refused_absurd,refused_malformed,saturated,watchdog_trips,takeovers,"
-            "commands,condition,limiting_joint,message",
-            r);
-      return true;
-    }
-    if (driver_command_t m; decode(e.data, size, m) == DecodeProblem::none) {
-      Row r;
-      r << e.timestamp << m.utime << m.seq << int(m.command) << m.controller_id << m.sender;
-      write(e.channel, "log_utime,utime,seq,command,controller_id,sender", r);
-      return true;
-    }
-    return false;
+    header += ",fx,fy,fz,fqw,fqx,fqy,fqz,condition,limiting_joint,condition_number,speed_scale";
+    write(e.channel, header.c_str(), r);
+  }
+  void driver_status(const LogEvent& e, const driver_status_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << m.driver << int(m.state) << int(m.armed) << int(m.stopped)
+      << int(m.watchdog) << m.armed_for << m.commander_id << m.v[0] << m.v[1] << m.v[2] << m.omega[0] << m.omega[1]
+      << m.omega[2] << m.watchdog_timeout << m.linear_speed_limit << m.angular_speed_limit
+      << m.linear_acceleration_limit << m.angular_acceleration_limit << m.linear_jerk_limit << m.angular_jerk_limit
+      << m.twists_accepted << m.refused_not_armed << m.refused_stopped << m.refused_other_controller
+      << m.refused_stale_seq << m.refused_non_finite << m.refused_absurd << m.refused_malformed << m.saturated
+      << m.watchdog_trips << m.takeovers << m.commands << int(m.condition) << int(m.limiting_joint) << m.message;
+    write(e.channel,
+          "log_utime,utime,seq,driver,state,armed,stopped,watchdog,armed_for,commander_id,vx,vy,vz,wx,wy,wz,"
+          "watchdog_timeout,linear_speed_limit,angular_speed_limit,linear_acceleration_limit,"
+          "angular_acceleration_limit,linear_jerk_limit,angular_jerk_limit,twists_accepted,refused_not_armed,"
+          "refused_stopped,refused_other_controller,refused_stale_seq,refused_non_finite,refused_absurd,"
+          "refused_malformed,saturated,watchdog_trips,takeovers,commands,condition,limiting_joint,message",
+          r);
+  }
+  void driver_command(const LogEvent& e, const driver_command_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << int(m.command) << m.controller_id << m.sender;
+    write(e.channel, "log_utime,utime,seq,command,controller_id,sender", r);
   }
 
   std::filesystem::path dir_;
   std::string images_;
   std::map<std::string, std::unique_ptr<std::ofstream>> files_;
-  std::map<std::string, long> rows_, skipped_;
+  std::map<std::string, long> rows_, skipped_, unsafe_, bad_images_;
 };
 
 }  // namespace
@@ -231,9 +255,14 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(dir);
     if (!images.empty()) std::filesystem::create_directories(images);
     esm::Exporter exporter(dir, images);
-    const long events = esm::for_each_event(log, [&](const lcm::LogEvent& e) { exporter.add(e); });
+    const esm::LogSummary read = esm::for_each_event(log, [&](const esm::LogEvent& e) { exporter.add(e); });
     exporter.report();
-    std::cerr << "esm-log2csv: " << events << " events from " << log << "\n";
+    std::cerr << "esm-log2csv: " << read.events << " events from " << log << "\n";
+    if (read.end != esm::LogEnd::complete) {
+      std::cerr << "esm-log2csv: the log is " << esm::describe(read.end) << " at byte " << read.end_offset << ": "
+                << read.problem << "; the events before it were exported\n";
+      return 1;
+    }
   } catch (const std::exception& e) {
     std::cerr << "esm-log2csv: " << e.what() << "\n";
     return 1;

@@ -1,9 +1,8 @@
 #pragma once
-// The codecs of the driver's messages (twist_t as a driver reads it, driver_command_t,
-// driver_status_t, joint_state_t) and their safe decoding: a packet's layout is checked against its
-// length (WireCheck) before LCM's generated decode runs, and no exception leaves these functions.
+// The codecs of the driver's messages: twist_t as a driver reads it, driver_command_t,
+// driver_status_t and joint_state_t. Packets of these types are decoded with safe_decode
+// (safe_decode.hpp) like every other, through Receiver in the processes.
 
-#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -19,22 +18,6 @@
 #include "esm/twist_t.hpp"
 
 namespace esm {
-
-// Arms with more joints than this are not arms but a corrupt packet.
-inline constexpr int kMaxJoints = 16;
-
-enum class DecodeProblem : std::int8_t {
-  none = 0,
-  malformed = 1,   // the layout (string lengths, array counts) does not match the packet's length
-  wrong_type = 2,  // LCM's decode refused it (another type's hash, or a count that contradicts itself)
-  exception = 3,   // LCM's decode threw
-};
-std::string_view describe(DecodeProblem problem);
-
-DecodeProblem decode(const void* data, std::size_t size, twist_t& out);
-DecodeProblem decode(const void* data, std::size_t size, driver_command_t& out);
-DecodeProblem decode(const void* data, std::size_t size, driver_status_t& out);
-DecodeProblem decode(const void* data, std::size_t size, joint_state_t& out);
 
 TwistCommand twist_command(const twist_t& msg);
 

@@ -1,3 +1,4 @@
+#include <optional>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
@@ -6,6 +7,7 @@
 #include "commands.hpp"
 #include "esm/least_squares_laws.hpp"
 #include "esm/convergence_order.hpp"
+#include "esm/csv_writer.hpp"
 #include "io.hpp"
 
 namespace esm::cli {
@@ -45,14 +47,11 @@ int convergence_command(int argc, const char* const* argv) {
   add_points_flag(flags, points);
   flags.add("csv", "the error sequences: law,iter,error_norm", csv_path, "FILE");
   if (const auto exit = flags.parse(argc, argv)) return *exit;
-  if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw UsageError("--max-iter and --tol must be positive");
+  if (options.max_iterations < 0 || !(options.tolerance > 0.0)) throw std::invalid_argument("--max-iter and --tol must be positive");
   scenario.target = target_from(points);
 
-  std::ofstream csv;
-  if (!csv_path.empty()) {
-    csv = open_output(csv_path);
-    csv << "law,iter,error_norm\n";
-  }
+  std::optional<CsvWriter> csv;
+  if (!csv_path.empty()) csv.emplace(csv_path, std::initializer_list<std::string_view>{"law", "iter", "error_norm"});
   std::cout << "| law | paper | steps to 1e-12 | final error | order q | first errors |\n"
             << "|---|---|---|---|---|---|\n";
   std::vector<IbvsSample> trajectory;
@@ -60,11 +59,11 @@ int convergence_command(int argc, const char* const* argv) {
   for (const Law<6>* law : chosen) {
     options.servo.law = law;
     const IbvsResult result = run_ibvs(scenario, options, &trajectory);
-    if (result.failure == RunFailure::invalid_input) throw UsageError(result.message);
+    if (result.failure == RunFailure::invalid_input) throw std::invalid_argument(result.message);
     errors.clear();
     for (const IbvsSample& s : trajectory) {
       errors.push_back(s.error_norm);
-      if (csv.is_open()) csv << law->info.name << ',' << s.iteration << ',' << s.error_norm << '\n';
+      if (csv) csv->row(law->info.name, s.iteration, s.error_norm);
     }
     std::ostringstream first;
     first << std::scientific << std::setprecision(1);
