@@ -11,3 +11,4 @@ target_link_libraries(esm-driver-command PRIVATE esm_messages esm_common esm_lcm
 
 add_executable(esm-conformance conformance_main.cpp)
 target_link_libraries(esm-conformance PRIVATE esm_messages esm_common esm_lcmtypes esm_warnings)
+install(TARGETS esm-driver-command esm-conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
