@@ -1,6 +1,7 @@
 #include "esm/robot_model.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
@@ -62,6 +63,8 @@ void validate(const RobotModel& r) {
 }
 
 RobotModel load_robot(const std::string& path) {
+  // Checked first: OpenCV would also print its own error line for a missing file.
+  require(std::filesystem::is_regular_file(path), "cannot read the robot file '" + path + "'");
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
