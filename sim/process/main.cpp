@@ -143,9 +143,11 @@ int run(const SimConfig& c) {
   // are refused by Receiver and counted in DRIVER_STATUS.
   Receiver<twist_t> twists(lcm, c.twist_channel, "esm-sim",
                            [&gate](const twist_t& m) { gate.on_twist(twist_command(m), monotonic_ns()); });
-  Receiver<driver_command_t> commands(lcm, c.command_channel, "esm-sim", [&gate](const driver_command_t& m) {
+  std::int64_t unknown_commands = 0;  // decoded, but with a command code no driver knows
+  Receiver<driver_command_t> commands(lcm, c.command_channel, "esm-sim", [&](const driver_command_t& m) {
     const std::optional<DriverCommand> command = driver_command(m);
     if (!command) {
+      ++unknown_commands;
       std::cerr << "esm-sim: refused DRIVER_COMMAND with the unknown command " << int(m.command) << " from '" << m.sender
                 << "'\n";
       return;
@@ -158,7 +160,7 @@ int run(const SimConfig& c) {
     }
     std::cerr << "\n";
   });
-  const auto malformed = [&] { return twists.refused() + commands.refused(); };
+  const auto malformed = [&] { return twists.refused() + commands.refused() + unknown_commands; };
   VisibilityMonitor monitor(scene, c.margin_px);
   install_stop_handlers();
 
