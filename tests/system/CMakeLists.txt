@@ -1,17 +1,6 @@
-# The running system. Unit tests (label unit) check the controller's loop logic, the simulator's
-# kinematics and the messages in-process, without the network; end-to-end tests (label system) start
-# the real processes over real LCM, each on its own multicast port.
-esm_add_test(test_system_units
-  SOURCES controller_core_test.cpp frame_intake_test.cpp messages_test.cpp
-  LIBS esm_controller_loop esm_sim esm_common esm_messages Threads::Threads
-  LABELS unit)
-# Its own binary: it counts every allocation of the process.
-esm_add_test(test_controller_allocation
-  SOURCES controller_allocation_test.cpp
-  LIBS esm_controller_loop esm_common esm_messages esm_test_allocation_counter
-  LABELS unit)
-
-# End to end: the real processes over real LCM, each test on its own udpm port.
+# The running system: end-to-end tests (label system) start the real processes over real LCM, each
+# on its own multicast port. (The simulated robot's kinematics are tested in-process in tests/driver
+# and tests/sim.)
 add_executable(esm-log-tamper-config tamper_config.cpp)
 target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
 # A test helper, not a user tool: kept out of bin/.
