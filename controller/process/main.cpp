@@ -24,6 +24,7 @@
 #include "esm/channels.hpp"
 #include "esm/controller_core.hpp"
 #include "esm/controller_messages.hpp"
+#include "esm/driver_status_t.hpp"
 #include "esm/features_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/latest_value.hpp"
@@ -62,6 +63,7 @@ struct ProcessConfig {
   int converged_frames = 10;
   std::string features_channel{channel::kFeatures}, twist_channel{channel::kTwist};
   std::string status_channel{channel::kControllerStatus}, config_channel{channel::kControllerConfig};
+  std::string driver_status_channel{channel::kDriverStatus};
   bool realtime = false;
   int priority = 80;
   double duration = 0.0;
@@ -101,6 +103,8 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("twist-channel", "output channel of the twist", c.twist_channel);
   flags.add("status-channel", "output channel of the status", c.status_channel);
   flags.add("config-channel", "output channel of the configuration", c.config_channel);
+  flags.add("driver-status-channel", "the robot driver's status: while it reports STOP, command zero",
+            c.driver_status_channel);
   flags.add_switch("realtime", "SCHED_FIFO for the loop and mlockall (warns when not allowed)", c.realtime);
   flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
@@ -191,6 +195,10 @@ int run(const ProcessConfig& pc) {
     frame_from_message(msg, monotonic_ns(), max_points, latest->write_slot());
     latest->publish();
   });
+  // While the robot driver reports a latched STOP, the loop commands zero.
+  std::atomic<bool> driver_stopped_flag{false};
+  Receiver<driver_status_t> driver_status(lcm, pc.driver_status_channel, "esm-controller",
+                                          [&](const driver_status_t& m) { driver_stopped_flag.store(m.stopped != 0); });
   install_stop_handlers();
   std::atomic<bool> running{true};
   std::thread lcm_thread([&lcm, &running] {
@@ -225,6 +233,7 @@ int run(const ProcessConfig& pc) {
   std::int64_t last_wake_ns = start_ns;
   bool have_frame = false;
   ControllerState last_state = ControllerState::waiting;
+  bool was_driver_stopped = false;
   std::int64_t seq = 0;
   for (; !stop_requested(); ++seq) {
     schedule.wait();
@@ -232,7 +241,17 @@ int run(const ProcessConfig& pc) {
     have_frame = latest->take() || have_frame;
     const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
     fill_twist_message(tick, realtime_us(), seq, twist);
+    const bool driver_stopped = driver_stopped_flag.load();
+    if (driver_stopped) {
+      for (int i = 0; i < 3; ++i) twist.v[i] = twist.omega[i] = 0.0;
+      twist.status = twist_t::STATUS_DRIVER_STOPPED;
+    }
     twist_out.publish(twist);
+    if (driver_stopped != was_driver_stopped) {
+      was_driver_stopped = driver_stopped;
+      std::fprintf(stderr, "esm-controller: %s\n", driver_stopped ? "the driver reports STOP: stopped, commanding zero"
+                                                                   : "the driver is no longer stopped: servoing again");
+    }
 
     if (tick.state != last_state) {
       std::fprintf(stderr, "esm-controller: %.*s -> %.*s (error %.3f px, %d points)\n",
@@ -246,6 +265,11 @@ int run(const ProcessConfig& pc) {
       fill_status_message(tick, s,
                           {seq + 1, schedule.missed(), frames_refused.load(std::memory_order_relaxed), features.refused()},
                           twist.utime, status);
+      if (driver_stopped) {
+        status.state = controller_status_t::STATE_STOPPED;
+        status.twist_status = twist.status;
+        status.message = "the robot driver reports STOP: commanding zero until it is re-armed";
+      }
       status_out.publish(status);
     }
     if (seq % config_every == 0 && seq > 0) config_out.publish(config_msg);

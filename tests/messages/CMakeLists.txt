@@ -3,3 +3,7 @@ esm_add_test(test_messages
   LIBS esm_messages
   LABELS unit)
 target_include_directories(test_messages PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller/loop)
+esm_add_test(test_driver_messages
+  SOURCES driver_messages_test.cpp
+  LIBS esm_messages
+  LABELS unit)
