@@ -4,5 +4,5 @@ find_package(benchmark REQUIRED)
 find_package(apriltag REQUIRED)
 
 add_executable(esm-bench-vision bench_vision.cpp)
-target_link_libraries(esm-bench-vision PRIVATE esm_render esm_vision esm_scene esm_common apriltag::apriltag
+target_link_libraries(esm-bench-vision PRIVATE esm_sim_render esm_vision esm_scene esm_common apriltag::apriltag
   benchmark::benchmark_main esm_warnings)

@@ -3,7 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 # The calibration tools from the command line: help, refusals, exit statuses.
 esm_add_test(test_calibration_tools
   SOURCES tools_test.cpp
-  LIBS esm_render esm_scene opencv_core opencv_imgcodecs
+  LIBS esm_sim_render esm_scene opencv_core opencv_imgcodecs
   LABELS unit)
 target_compile_definitions(test_calibration_tools PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes"
   ESM_BIN_DIR="$<TARGET_FILE_DIR:esm-calibrate>")

@@ -3,7 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 # Calibration's contracts on exact or drawn data: files, validation, warnings, hand-eye algebra.
 esm_add_test(test_vision_calibration
   SOURCES calibration_target_test.cpp camera_calibrator_test.cpp hand_eye_test.cpp hand_eye_collector_test.cpp
-  LIBS esm_vision_calibration esm_vision esm_render esm_scene opencv_calib3d opencv_imgcodecs
+  LIBS esm_vision_calibration esm_vision esm_sim_render esm_scene opencv_calib3d opencv_imgcodecs
   LABELS unit)
 target_compile_definitions(test_vision_calibration PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes")
 
@@ -12,7 +12,7 @@ target_compile_definitions(test_vision_calibration PRIVATE ESM_SCENE_DIR="${PROJ
 esm_add_test(test_vision_calibration_accuracy
   SOURCES rendered_grid_test.cpp hand_eye_simulation_test.cpp real_chessboard_test.cpp servo_round_trip_test.cpp
     chessboard_detectors_test.cpp
-  LIBS esm_vision_calibration esm_vision esm_render esm_scene esm_experiment opencv_calib3d opencv_imgcodecs
+  LIBS esm_vision_calibration esm_vision esm_sim_render esm_scene esm_experiment opencv_calib3d opencv_imgcodecs
   LABELS accuracy)
 target_compile_definitions(test_vision_calibration_accuracy PRIVATE
   ESM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/opencv-chessboard")
