@@ -9,7 +9,10 @@ import tempfile
 import time
 from pathlib import Path
 
-IMAGE_RECEIVE_BUFFER = 4 * 1024 * 1024
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools" / "py"))
+from esmpy.lcm_url import with_receive_buffer  # noqa: E402
+from esmpy.processes import ProcessGroup  # noqa: E402
+
 DEFAULT_START = "0.1,0.05,-1.0,0,0,1.5707963267948966"
 DESIRED = "0,0,-1,0,0,0"
 
@@ -33,17 +36,16 @@ class System:
         self.dir = Path(build) / "tests" / "system" / "runs" / name
         self.dir.mkdir(parents=True, exist_ok=True)
         self.log = self.dir / "run.lcmlog"
-        self.procs = {}
+        self.processes = ProcessGroup()
+        self.procs = self.processes.procs
 
     def start(self, name, args):
         exe = args[0] if args[0].startswith("lcm-") else str(self.tools / args[0])
         err = open(self.dir / f"{name}.err", "a")
-        self.procs[name] = subprocess.Popen([exe] + args[1:], stdout=subprocess.DEVNULL, stderr=err,
-                                            start_new_session=True)
-        return self.procs[name]
+        return self.processes.start(name, [exe] + args[1:], stderr=err)
 
     def logger(self, log=None):
-        url = self.url + f"&recv_buf_size={IMAGE_RECEIVE_BUFFER}"
+        url = with_receive_buffer(self.url)
         return self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={url}", str(log or self.log)])
 
     def sim(self, start=DEFAULT_START, extra=(), armed=True):
@@ -67,18 +69,7 @@ class System:
         return t
 
     def stop(self, *names):
-        for name in names or ["controller", "vision", "sim", "logger"]:
-            proc = self.procs.get(name)
-            if proc is None or proc.poll() is not None:
-                continue
-            proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=3)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-            if name == "controller":
-                time.sleep(0.1)
+        self.processes.stop(*names)
 
     def monitor(self, timeout, until_converged=True):
         args = [str(self.tools / "esm-monitor"), "--lcm-url", self.url, "--desired-pose", DESIRED,

@@ -20,8 +20,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_URL = "udpm://239.255.76.67:7667?ttl=0"
-IMAGE_RECEIVE_BUFFER = 4 * 1024 * 1024
+sys.path.insert(0, str(ROOT / "tools" / "py"))
+from esmpy.lcm_url import default_url, with_receive_buffer  # noqa: E402
+from esmpy.processes import ProcessGroup  # noqa: E402
 
 
 def read_scenario(name):
@@ -41,12 +42,6 @@ def read_scenario(name):
             sys.exit(f"launch: {path}:{number}: expected 'key: value'")
         values[key.strip()] = value.strip()
     return values
-
-
-def with_receive_buffer(url):
-    if "recv_buf_size=" in url or not url.startswith("udpm://"):
-        return url
-    return url + ("&" if "?" in url else "?") + f"recv_buf_size={IMAGE_RECEIVE_BUFFER}"
 
 
 def negatives_as_values(argv):
@@ -73,7 +68,7 @@ def parse_args(argv):
     p.add_argument("--gain", type=float, help="controller gain, 1/s")
     p.add_argument("--until-converged", action="store_true", help="stop when the controller reports convergence")
     p.add_argument("--timeout", type=float, help="seconds before stopping")
-    p.add_argument("--lcm-url", default=os.environ.get("LCM_DEFAULT_URL") or DEFAULT_URL)
+    p.add_argument("--lcm-url", default=default_url())
     p.add_argument("--log-dir", default=str(ROOT / "logs"), help="where the log goes (default logs/)")
     p.add_argument("--log", help="the log file (default LOG_DIR/<time>.lcmlog)")
     p.add_argument("--publish-images", action="store_true", help="log the camera images too (about 300 KB each)")
@@ -107,7 +102,7 @@ class Run:
     def __init__(self, args):
         self.args = args
         self.bin = Path(args.build) / "bin"
-        self.procs = []  # (name, Popen), in start order
+        self.processes = ProcessGroup()
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         self.log = Path(args.log) if args.log else Path(args.log_dir) / f"{stamp}.lcmlog"
         self.stamp = stamp
@@ -120,26 +115,11 @@ class Run:
         if "/" in cmd[0] and not exe.exists():
             sys.exit(f"launch: {exe} is missing; build first (tools/esm build)")
         err = open(self.log.with_suffix(f".{name}.err"), "w") if self.args.quiet else None
-        # Own session: a Ctrl-C reaches the launcher only, which stops the processes in order.
-        proc = subprocess.Popen(cmd, stderr=err, stdout=subprocess.DEVNULL if name != "monitor" else subprocess.PIPE,
-                                start_new_session=True, text=True)
-        self.procs.append((name, proc))
-        return proc
+        return self.processes.start(name, cmd, stderr=err,
+                                    stdout=subprocess.PIPE if name == "monitor" else subprocess.DEVNULL, text=True)
 
     def stop(self):
-        # Controller first (its last twist is zero), logger last (it records everyone's last words).
-        order = ["monitor", "arming", "teach", "player", "controller", "vision", "sim", "logger"]
-        for name in order:
-            for n, proc in self.procs:
-                if n == name and proc.poll() is None:
-                    proc.send_signal(signal.SIGINT)
-                    try:
-                        proc.wait(timeout=3)
-                    except subprocess.TimeoutExpired:
-                        proc.kill()
-                        proc.wait()
-                    if name == "controller":
-                        time.sleep(0.1)  # let the logger catch the final twist
+        self.processes.stop()
 
     def run(self):
         a = self.args
@@ -189,8 +169,8 @@ class Run:
             code = 130
         finally:
             # The arming tool's work is done once it exits 0.
-            crashed = [n for n, p in self.procs if n != "monitor" and p.poll() is not None
-                       and not (n == "arming" and p.returncode == 0)]
+            crashed = [n for n in self.processes.exited("monitor")
+                       if not (n == "arming" and self.processes.procs[n].returncode == 0)]
             self.stop()
         print(summary, end="")
         print(f"log: {self.log}")

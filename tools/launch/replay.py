@@ -13,12 +13,18 @@ import time
 from pathlib import Path
 
 from launch import ROOT, Run, with_receive_buffer
+from esmpy.build import lcm_types
 
 REPLAY_URL = "udpm://239.255.76.67:7668?ttl=0"
-MOTION_STATUSES = {0, 1, 2}
 
 
-def first_twist_per_image(tools, log):
+def motion_statuses(build):
+    """The twist statuses that command motion (esm::commands_motion), from the generated type."""
+    twist_t = lcm_types(build).twist_t
+    return {twist_t.STATUS_OK, twist_t.STATUS_RANK_DEFICIENT, twist_t.STATUS_CONUNDRUM}
+
+
+def first_twist_per_image(tools, log, moving):
     """{(features_seq, features_utime): (vx, vy, vz, wx, wy, wz)} of the first moving twist naming each image."""
     out = Path(tempfile.mkdtemp())
     subprocess.run([str(tools / "esm-log2csv"), "--log", str(log), "--out", str(out)], check=True,
@@ -29,7 +35,7 @@ def first_twist_per_image(tools, log):
         return twists
     with open(path) as f:
         for row in csv.DictReader(f):
-            if int(row["status"]) not in MOTION_STATUSES:
+            if int(row["status"]) not in moving:
                 continue
             key = (row["features_seq"], row["features_utime"])
             twists.setdefault(key, tuple(row[k] for k in ("vx", "vy", "vz", "wx", "wy", "wz")))
@@ -64,7 +70,8 @@ def main(argv):
     print(f"replay log: {run.log}")
     verify = subprocess.run([str(tools / "esm-verify-log"), "--log", str(run.log)], capture_output=True, text=True)
     print(f"verify-log of the replay: {verify.stdout.strip()}")
-    original, replayed = first_twist_per_image(tools, a.log), first_twist_per_image(tools, run.log)
+    moving = motion_statuses(a.build)
+    original, replayed = first_twist_per_image(tools, a.log, moving), first_twist_per_image(tools, run.log, moving)
     common = set(original) & set(replayed)
     same = sum(original[k] == replayed[k] for k in common)
     print(f"images stepped in both runs: {len(common)} (original {len(original)}, replay {len(replayed)}); "

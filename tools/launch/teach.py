@@ -9,7 +9,7 @@ import sys
 import time
 from pathlib import Path
 
-from launch import DEFAULT_URL, ROOT, Run
+from launch import ROOT, Run, default_url
 
 
 def main(argv):
@@ -18,7 +18,7 @@ def main(argv):
     p.add_argument("--out", default=str(ROOT / "out" / "teach" / "desired.txt"), help="file to write")
     p.add_argument("--scene", default=str(ROOT / "scene" / "scenes" / "default.yaml"))
     p.add_argument("--frames", type=int, default=10, help="frames to average")
-    p.add_argument("--lcm-url", default=os.environ.get("LCM_DEFAULT_URL") or DEFAULT_URL)
+    p.add_argument("--lcm-url", default=default_url())
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"))
     a = p.parse_args(argv)
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
