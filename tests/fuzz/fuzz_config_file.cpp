@@ -1,6 +1,6 @@
 // A --config file of any process: parsed by the flag parser, which returns an exit code or fills the
 // flags; it never throws or crashes.
-#include <cstdio>
+#include <iostream>
 #include <span>
 #include <string>
 
@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   flags.add_switch("realtime", "", realtime);
   flags.add("pose", "", std::span<double>(pose), "TX,TY,TZ,RX,RY,RZ");
   const char* argv[] = {"fuzz", "--config", path.c_str()};
-  static std::FILE* const quiet = std::freopen("/dev/null", "w", stderr);  // one refusal line per input
+  // One refusal line per input on std::cerr; libFuzzer's own report stays on C's stderr.
+  static const bool quiet = (std::cerr.rdbuf(nullptr), true);
   (void)quiet;
   (void)flags.parse(3, argv);
   return 0;
