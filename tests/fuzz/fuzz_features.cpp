@@ -6,6 +6,7 @@
 
 #include "esm/controller_core.hpp"
 #include "esm/features_message.hpp"
+#include "esm/safe_decode.hpp"
 #include "esm/scene.hpp"
 #include "fuzz_support.hpp"
 

@@ -74,6 +74,7 @@ RobotModel load_robot(const std::string& path) {
   require(fs.isOpened(), "cannot read the robot file '" + path + "'");
   RobotModel r;
   const cv::FileNode root = fs.root();
+  require(root.isMap(), "robot file '" + path + "': expected a map of keys");
   try {
     if (!root["name"].empty()) r.name = static_cast<std::string>(root["name"]);
     if (!root["dh_a"].empty() || !root["dh_alpha"].empty() || !root["dh_d"].empty()) {
@@ -95,6 +96,8 @@ RobotModel load_robot(const std::string& path) {
     validate(r);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("robot file '" + path + "': " + e.what());
+  } catch (const cv::Exception& e) {  // a node of the wrong kind (found by fuzz_robot_file)
+    throw std::invalid_argument("robot file '" + path + "': not a robot file: " + e.what());
   }
   return r;
 }

@@ -48,5 +48,13 @@ TEST(RobotModel, LimitsThatContradictThemselvesAreRefused) {
   EXPECT_THROW(load_robot(short_list), std::invalid_argument);
 }
 
+TEST(RobotModel, AFileThatIsNotAMapOfKeysIsRefusedAsInvalid) {
+  // Found by fuzz_robot_file: OpenCV throws its own exception type on a node of the wrong kind.
+  for (const char* text : {"- 1\n- 2\n", "just text\n", "T_world_base: { a: 1 }\neMc: [0, 0, 0, 0, 0, 0]\n"}) {
+    const std::string path = write_file("esm_robot_not_a_map.yaml", text);
+    EXPECT_THROW(load_robot(path), std::invalid_argument) << text;
+  }
+}
+
 }  // namespace
 }  // namespace esm
