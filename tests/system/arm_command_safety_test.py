@@ -1,6 +1,7 @@
 """Commands that must not move the arm (esm-sim --robot ur5e):
  - a rogue controller publishing on TWIST with its own controller_id (another esm-controller, aiming
-   elsewhere) is refused and counted, and the arm converges to its commander's goal;
+   elsewhere) is refused and counted, and the arm converges to its commander's goal (armed for it by
+   name, so that not even a stall of the commander on a loaded machine lets the rogue take over);
  - a STOP mid-run: the controller reports STATE_STOPPED and commands zero (STATUS_DRIVER_STOPPED), the
    arm comes to rest within the stopping distance the limits imply and stays there, and after a new
    ARM it servos to convergence again."""
@@ -10,6 +11,7 @@ import time
 
 from system_harness import System, check, main, wait_for
 
+COMMANDER = 4242             # the first controller's id
 STATE_STOPPED = 5            # controller_status_t
 STATUS_DRIVER_STOPPED = 11   # twist_t
 LINEAR, ANGULAR = (1.0, 100.0), (2.0, 200.0)  # esm-sim's acceleration and jerk limits
@@ -34,23 +36,25 @@ def command(s, *args):
 def test(build, port):
     with System(build, port, "arm_command_safety") as s:
         s.logger()
-        s.sim(extra=["--robot", "ur5e"])
+        s.sim(extra=["--robot", "ur5e"], armed=False)
         s.vision()
         time.sleep(0.5)
-        s.controller(law="pmj", gain=2.0)
+        s.controller(law="pmj", gain=2.0, extra=["--controller-id", str(COMMANDER)])
+        check(command(s, "arm", "--controller-id", str(COMMANDER)), "armed for the first controller by name")
         time.sleep(1.0)
         s.start("rogue", ["esm-controller", "--lcm-url", s.url, "--law", "pmj", "--gain", "2",
                           "--desired-pose", "0.15,0,-1.2,0,0,0.5"])
-        summary = s.monitor(timeout=20)
+        summary = s.monitor(timeout=20, extra=["--controller-id", str(COMMANDER)])
         s.stop("rogue")
         # A STOP while servoing from a new offset: re-arm is needed, so first move away.
         s.stop("controller")
         s.controller(law="pmj", gain=2.0, extra=["--desired-pose", "0.05,0.03,-1.05,0,0,0.3"])
+        check(command(s, "arm", "--from-twist"), "re-armed for the second controller")
         time.sleep(1.5)
         stop_sent = time.time_ns() // 1000
         check(command(s, "stop"), "tools/esm stop is confirmed by the driver")
         time.sleep(1.5)
-        check(command(s, "arm"), "tools/esm arm re-arms it")
+        check(command(s, "arm", "--from-twist"), "tools/esm arm re-arms it")
         time.sleep(6.0)
         s.stop()
         log = s.channels()

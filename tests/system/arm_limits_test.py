@@ -65,6 +65,12 @@ def ur5e_forward(q):
     return t
 
 
+def last_following(log):
+    """The driver's last status while it still followed the controller (once the controller is
+    stopped, the arm decelerates and then has no motion to limit)."""
+    return [st for st in log["DRIVER_STATUS"] if st["state"] == 2][-1]
+
+
 def run(s, robot_file, extra=()):
     s.logger()
     s.sim(extra=["--robot-file", str(robot_file), *extra])
@@ -84,7 +90,7 @@ def test(build, port):
         robot.write_text(with_keys(text, joint_min=[-2 * math.pi, -2 * math.pi, -math.pi, -2 * math.pi, -2 * math.pi, 0.6],
                                    start_joints=[-0.4254, -1.8877, 1.8337, -1.5168, -1.5708, 1.1454]))
         log = run(s, robot)
-        last = log["DRIVER_STATUS"][-1]
+        last = last_following(log)
         check(last["condition"] == JOINT_LIMIT_STOPPED and last["limiting_joint"] == 5,
               f"the arm ends stopped at a joint limit, joint 5 named: '{last['message']}'")
         lowest = min(j["q5"] for j in log["JOINT_STATE"])
@@ -103,7 +109,7 @@ def test(build, port):
         robot = s.dir / "ur5e_singular_goal.yaml"
         robot.write_text(with_keys(text, T_world_base=to_vector(T_world_base), start_joints=start))
         log = run(s, robot, extra=["--start-joints", ",".join(map(str, start))])
-        last = log["DRIVER_STATUS"][-1]
+        last = last_following(log)
         check(last["condition"] == SINGULARITY_STOPPED, f"the arm ends stopped at the singularity: '{last['message']}'")
         worst = max(j["condition_number"] for j in log["JOINT_STATE"])
         check(worst < 30 * 1.3, f"the condition number peaked at {worst:.1f} (stop threshold 30)")

@@ -80,9 +80,9 @@ class System:
             if name == "controller":
                 time.sleep(0.1)
 
-    def monitor(self, timeout, until_converged=True):
+    def monitor(self, timeout, until_converged=True, extra=()):
         args = [str(self.tools / "esm-monitor"), "--lcm-url", self.url, "--desired-pose", DESIRED,
-                "--timeout", str(timeout)]
+                "--timeout", str(timeout), *extra]
         if until_converged:
             args.append("--until-converged")
         out = subprocess.run(args, capture_output=True, text=True, timeout=timeout + 10).stdout
