@@ -1,0 +1,20 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+# The calibration tools from the command line: help, refusals, exit statuses.
+esm_add_test(test_calibration_tools
+  SOURCES tools_test.cpp
+  LIBS esm_render esm_scene opencv_core opencv_imgcodecs
+  LABELS unit)
+target_compile_definitions(test_calibration_tools PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes"
+  ESM_BIN_DIR="$<TARGET_FILE_DIR:esm-calibrate>")
+add_dependencies(test_calibration_tools esm-calibrate esm-calibration-target esm-handeye)
+
+# The walk-through of docs/calibration.md with the command-line tools, on simulated images. Debian's
+# python3, which has numpy (a python3 earlier on PATH may not).
+find_program(ESM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ESM_DEBIAN_PYTHON)
+  add_test(NAME calibration_walkthrough_recovers_the_simulated_camera_and_eMc
+    COMMAND ${ESM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/calibrate/calibration_demo.py
+      --bin $<TARGET_FILE_DIR:esm-calibrate> --out ${CMAKE_CURRENT_BINARY_DIR}/walkthrough --views 20 --samples 12)
+  set_tests_properties(calibration_walkthrough_recovers_the_simulated_camera_and_eMc PROPERTIES LABELS accuracy)
+endif()
