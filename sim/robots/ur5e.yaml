@@ -17,10 +17,11 @@ joint_min: [ -6.283185307179586, -6.283185307179586, -3.141592653589793, -6.2831
 joint_max: [ 6.283185307179586, 6.283185307179586, 3.141592653589793, 6.283185307179586, 6.283185307179586, 6.283185307179586 ]
 # 180 deg/s on every joint (the UR5e's rating).
 velocity_limit: [ 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793 ]
-# Chosen, not rated: UR publishes no joint acceleration limit. 4 rad/s^2 is above what the driver's
-# Cartesian limits (1 m/s^2, 2 rad/s^2) ask of the joints away from singularities, so these bind only
-# near singularities and position limits.
-acceleration_limit: [ 4., 4., 4., 4., 4., 4. ]
+# Chosen, not rated: UR publishes no joint acceleration limit. The driver's Cartesian limits (1 m/s^2,
+# 2 rad/s^2) asked up to 4 rad/s^2 of the joints in the default scenario; at a limit of 4 the joints
+# then lagged and, catching up, turned the camera faster than 2 rad/s^2. 10 keeps these from binding
+# away from singularities and position limits, so the camera follows the driver's twist exactly.
+acceleration_limit: [ 10., 10., 10., 10., 10., 10. ]
 # A joint moving towards its limit slows inside this margin and stops at the limit.
 limit_margin: 0.1
 # Condition number of J where motion towards a singularity slows and where it stops (moveit_servo's).

@@ -1,6 +1,6 @@
 """The default scenario on the simulated UR5e (esm-sim --robot ur5e): PMJ converges below 0.5 px; the
 logged joint states never exceed a joint's velocity limit (180 deg/s) or acceleration limit (the robot
-file's 4 rad/s^2); the applied camera twist never steps beyond the driver's acceleration limits; and
+file's 10 rad/s^2); the applied camera twist never steps beyond the driver's acceleration limits; and
 the flange pose in JOINT_STATE agrees with CAMERA_POSE through eMc."""
 import math
 import time
@@ -8,7 +8,7 @@ import time
 from system_harness import System, check, main
 
 VELOCITY_LIMIT = math.pi      # rad/s, sim/robots/ur5e.yaml
-ACCELERATION_LIMIT = 4.0      # rad/s^2, sim/robots/ur5e.yaml
+ACCELERATION_LIMIT = 10.0     # rad/s^2, sim/robots/ur5e.yaml
 LINEAR_ACCELERATION = 1.0     # m/s^2, esm-sim's default
 ANGULAR_ACCELERATION = 2.0    # rad/s^2
 

@@ -19,7 +19,7 @@ struct RobotModel {
   JointVector joint_min = JointVector::Constant(-2.0 * M_PI);  // rad
   JointVector joint_max = JointVector::Constant(2.0 * M_PI);   // rad
   JointVector velocity_limit = JointVector::Constant(M_PI);    // rad/s
-  JointVector acceleration_limit = JointVector::Constant(4.0);  // rad/s^2
+  JointVector acceleration_limit = JointVector::Constant(10.0);  // rad/s^2
   double limit_margin = 0.1;        // rad: inside it a joint moving towards its limit slows down
   double singularity_slow = 17.0;   // condition number of J from which motion towards a singularity slows
   double singularity_stop = 30.0;   // condition number at which it stops
