@@ -3,3 +3,4 @@
 find_package(OpenCV REQUIRED COMPONENTS core)
 add_executable(esm-render-poses render_poses_main.cpp)
 target_link_libraries(esm-render-poses PRIVATE esm_render esm_scene esm_common opencv_core esm_warnings)
+install(TARGETS esm-render-poses RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
