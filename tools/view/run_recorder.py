@@ -123,6 +123,7 @@ class RunRecorder:
     def on_message(self, log_us, channel, msg):
         handler = getattr(self, "_" + type(msg).__name__, None)
         if handler is None:
+            self.skipped[f"{channel}: {type(msg).__name__}, a type the viewer does not draw"] += 1
             return
         rr.set_time("receive_time", timestamp=np.datetime64(log_us, "us"))
         if hasattr(msg, "utime"):
