@@ -21,6 +21,7 @@ Entities (what the panels of view.py show):
   plots/latency/image_to_twist_ms, split into image_to_features_ms and features_to_twist_ms (per image,
                                  its first twist); plots/latency/<field> (CONTROLLER_STATUS fields with
                                  'latency'); plots/latency/vision/<field> (a vision_status_t's numbers)
+  plots/channels/<CHANNEL>/<field>   the numbers of any other message type (a driver's status, say)
   plots/arm/joint_<i>            JOINT_STATE joint angles, rad
   controller/state               the state as a state timeline; log/controller its changes in words
 """
@@ -59,6 +60,18 @@ def extend_path(path, point, step=None):
         return
     path.append(tuple(point))
     del path[:-PATH_POINTS]
+
+
+def plot_numbers(prefix, m):
+    """Logs every finite scalar number of a message but its utime and seq as prefix/<field>; how many."""
+    n = 0
+    for field in m.__slots__:
+        value = getattr(m, field)
+        if field in ("utime", "seq") or not isinstance(value, (int, float)) or not np.isfinite(value):
+            continue
+        rr.log(f"{prefix}/{field}", rr.Scalars(float(value)))
+        n += 1
+    return n
 
 
 def drawable(u, v):
@@ -122,14 +135,14 @@ class RunRecorder:
     # -- one message ------------------------------------------------------------------------------
     def on_message(self, log_us, channel, msg):
         handler = getattr(self, "_" + type(msg).__name__, None)
-        if handler is None:
-            self.skipped[f"{channel}: {type(msg).__name__}, a type the viewer does not draw"] += 1
-            return
         rr.set_time("receive_time", timestamp=np.datetime64(log_us, "us"))
         if hasattr(msg, "utime"):
             rr.set_time("sender_time", timestamp=np.datetime64(msg.utime, "us"))
         self.counts[channel] = self.counts.get(channel, 0) + 1
-        handler(log_us, msg)
+        if handler is None:
+            self._other(channel, msg)
+        else:
+            handler(log_us, msg)
 
     def _camera_pose_t(self, log_us, m):
         q = np.array(m.orientation, float)
@@ -255,10 +268,12 @@ class RunRecorder:
 
     def _vision_status_t(self, log_us, m):
         """The vision stage's own timing (issue 11's message): every number it carries, as it names it."""
-        for field in m.__slots__:
-            value = getattr(m, field)
-            if field not in ("utime", "seq") and isinstance(value, (int, float)) and not isinstance(value, bool):
-                rr.log(f"plots/latency/vision/{field}", rr.Scalars(value))
+        plot_numbers("plots/latency/vision", m)
+
+    def _other(self, channel, m):
+        """A type the viewer has no panel for (a driver's status, say): its numbers, by channel."""
+        if not plot_numbers(f"plots/channels/{channel}", m):
+            self.skipped[f"{channel}: {type(m).__name__}, a type with no numbers to plot"] += 1
 
     def _joint_state_t(self, log_us, m):
         """The arm: joint angles as plots; with a robot file, its links and flange in the world."""

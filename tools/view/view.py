@@ -76,6 +76,7 @@ def blueprint(rrb):
                     rrb.TimeSeriesView(origin="plots/controller", name="State, deadline misses, points, refusals"),
                     rrb.TimeSeriesView(origin="plots/latency", name="Latency (s)"),
                     rrb.TimeSeriesView(origin="plots/arm", name="Arm joints (rad)"),
+                    rrb.TimeSeriesView(origin="plots/channels", name="Other channels"),
                     rrb.TextLogView(origin="log", name="Controller log")),
                 row_shares=[3, 2, 2, 2]),
             column_shares=[3, 2]),
