@@ -134,7 +134,8 @@ class RunRecorder:
 
     # -- one message ------------------------------------------------------------------------------
     def on_message(self, log_us, channel, msg):
-        handler = getattr(self, "_" + type(msg).__name__, None)
+        name = type(msg).__name__  # lcm-gen's types end in _t, as the handlers below do, and nothing else here
+        handler = getattr(self, "_" + name, None) if name.endswith("_t") else None
         rr.set_time("receive_time", timestamp=np.datetime64(log_us, "us"))
         if hasattr(msg, "utime"):
             rr.set_time("sender_time", timestamp=np.datetime64(msg.utime, "us"))
