@@ -9,6 +9,8 @@ add_library(esm_messages
   src/features_message.cpp
   src/controller_messages.cpp
   src/camera_pose_message.cpp
-  src/image_message.cpp)
+  src/image_message.cpp
+  src/driver_messages.cpp)
 target_include_directories(esm_messages PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(esm_messages PUBLIC esm_lcmtypes esm_controller_loop esm_common esm_math PRIVATE esm_warnings)
+target_link_libraries(esm_messages PUBLIC esm_lcmtypes esm_controller_loop esm_driver esm_common esm_math
+  PRIVATE esm_warnings)

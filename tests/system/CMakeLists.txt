@@ -1,11 +1,6 @@
 # The running system: end-to-end tests (label system) start the real processes over real LCM, each
-# on its own multicast port. The simulator's kinematics are tested in-process here too.
-esm_add_test(test_sim_kinematics
-  SOURCES camera_kinematics_test.cpp
-  LIBS esm_sim esm_messages
-  LABELS unit)
-
-# End to end: the real processes over real LCM, each test on its own udpm port.
+# on its own multicast port. (The simulated robot's kinematics are tested in-process in tests/driver
+# and tests/sim.)
 add_executable(esm-log-tamper-config tamper_config.cpp)
 target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
 # A test helper, not a user tool: kept out of bin/.
@@ -19,7 +14,12 @@ set(system_tests
   stale_features_test 7804
   verify_log_test 7805
   vision_replay_test 7806
-  teach_test 7807)
+  teach_test 7807
+  arm_default_scenario_test 7822
+  arm_limits_test 7831
+  arm_command_safety_test 7832
+  arm_replay_test 7833
+  arm_launch_test 7835)
 while(system_tests)
   list(POP_FRONT system_tests name port)
   add_test(NAME system.${name}
