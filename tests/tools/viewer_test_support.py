@@ -70,3 +70,30 @@ def rows_by_entity(text):
         for archetype in {c.split(":")[0] for c in columns.split()}:
             rows[(entity, archetype)] += int(n)
     return rows
+
+
+def table(text, entity):
+    """The rows of an entity's chunks in `rerun rrd print -vvv`, as dicts of column name -> cell text."""
+    rows, header = [], None
+    inside = False
+    for line in text.splitlines():
+        if line.startswith("Chunk("):
+            inside = f" - {entity} - " in line
+            header = None
+            continue
+        if not inside or "┆" not in line:
+            continue
+        cells = [c.strip(" │") for c in line.split("┆")]
+        if header is None and cells[0] == "RowId":
+            header = cells
+        elif header and cells[0].startswith("row_"):
+            rows.append(dict(zip(header, cells)))
+    return rows
+
+
+def microseconds(text):
+    """Rerun's printed timestamp (2026-12-12T22:23:16.229065, trailing zeros dropped) in us since the epoch."""
+    from datetime import datetime, timezone
+    whole, _, fraction = text.partition(".")
+    seconds = datetime.strptime(whole, "%Y-%m-%dT%H:%M:%S").replace(tzinfo=timezone.utc).timestamp()
+    return int(seconds) * 1_000_000 + int((fraction + "000000000")[:9]) // 1000

@@ -9,7 +9,8 @@ from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from viewer_test_support import ROOT, check, check_analytics_off, rerun_environment, rows_by_entity, run  # noqa: E402
+from viewer_test_support import (ROOT, check, check_analytics_off, microseconds, rerun_environment,  # noqa: E402
+                                  rows_by_entity, run, table)
 
 def view(a, log, rrd):
     subprocess.run([sys.executable, str(ROOT / "tools" / "view" / "view.py"), str(log), "--save", str(rrd),
@@ -20,33 +21,6 @@ def rrd(a, *args):
     out = subprocess.run([str(a.build / "venv" / "bin" / "rerun"), "rrd", *args], env=rerun_environment(a.build),
                          capture_output=True, text=True, timeout=60)
     return out.returncode, out.stdout + out.stderr
-
-
-def table(text, entity):
-    """The rows of an entity's chunks in `rerun rrd print -vvv`, as dicts of column name -> cell text."""
-    rows, header = [], None
-    inside = False
-    for line in text.splitlines():
-        if line.startswith("Chunk("):
-            inside = f" - {entity} - " in line
-            header = None
-            continue
-        if not inside or "┆" not in line:
-            continue
-        cells = [c.strip(" │") for c in line.split("┆")]
-        if header is None and cells[0] == "RowId":
-            header = cells
-        elif header and cells[0].startswith("row_"):
-            rows.append(dict(zip(header, cells)))
-    return rows
-
-
-def microseconds(text):
-    """Rerun's printed timestamp (2026-12-12T22:23:16.229065, trailing zeros dropped) in us since the epoch."""
-    from datetime import datetime, timezone
-    whole, _, fraction = text.partition(".")
-    seconds = datetime.strptime(whole, "%Y-%m-%dT%H:%M:%S").replace(tzinfo=timezone.utc).timestamp()
-    return int(seconds) * 1_000_000 + int((fraction + "000000000")[:9]) // 1000
 
 
 def hostile(a, out):

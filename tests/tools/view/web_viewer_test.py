@@ -33,7 +33,7 @@ def browser():
     from selenium.webdriver.chrome.service import Service
     options = webdriver.ChromeOptions()
     options.binary_location = "/usr/bin/chromium"
-    for flag in ("--headless=new", "--no-sandbox", "--window-size=1280,800", "--use-angle=swiftshader",
+    for flag in ("--headless=new", "--no-sandbox", "--window-size=1024,640", "--use-angle=swiftshader",
                  "--enable-unsafe-swiftshader", "--disable-dev-shm-usage"):
         options.add_argument(flag)
     # Warnings and errors: the viewer's debug output (tens of thousands of shader lines) slows the driver.
