@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "esm/calibration_target.hpp"
+#include "esm/channels.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/hand_eye.hpp"
 #include "esm/hand_eye_collector.hpp"
@@ -25,6 +26,7 @@
 #include "esm/image_files_source.hpp"
 #include "esm/se3.hpp"
 #include "esm/target_detection.hpp"
+#include "log_collect.hpp"
 
 namespace {
 
@@ -84,27 +86,49 @@ std::map<std::string, Eigen::Isometry3d> load_flange_poses(const std::string& pa
   return poses;
 }
 
+int collect_log(const std::string& log, const std::string& camera_file, const std::string& target_file,
+                const std::string& out) {
+  const esm::LogCollection c =
+      esm::collect_from_log(log, std::string(esm::channel::kJointState), std::string(esm::channel::kImage),
+                            esm::load_camera_calibration(camera_file), esm::load_target_file(target_file), {});
+  std::fprintf(stderr,
+               "esm-handeye collect: %s: %ld flange poses, %ld images; %zu samples; images refused: %ld while the arm "
+               "moved, %ld at a place already sampled, %ld without a recent flange pose, %ld without the target; "
+               "packets refused: %ld JOINT_STATE, %ld IMAGE; the log is %s\n",
+               log.c_str(), c.flange_poses, c.images, c.samples.size(), c.arm_moving, c.same_place, c.no_flange_pose,
+               c.no_target, c.refused_joint_states, c.refused_images, c.log_end.c_str());
+  if (c.samples.empty()) throw std::invalid_argument("no sample: the arm never stood still with the target in view");
+  esm::write_hand_eye_samples(out, c.samples);
+  std::printf("wrote %zu samples to %s\n", c.samples.size(), out.c_str());
+  return 0;
+}
+
 int collect(int argc, char** argv) {
   std::vector<std::string> images;
-  std::string camera_file, target_file, flange_file, out;
+  std::string camera_file, target_file, flange_file, log, out;
   double max_rms = 1.0;
   esm::FlagParser flags("esm-handeye collect",
-                        "Pairs each image's target pose (cv::solvePnP over all the target's points seen) with the\n"
-                        "flange pose listed for it, into a samples file for 'esm-handeye solve'.");
+                        "Pairs target poses (cv::solvePnP over all the target's points seen) with flange poses, into a\n"
+                        "samples file for 'esm-handeye solve'. Either image files with --flange-poses, or --log: an LCM\n"
+                        "log of JOINT_STATE and IMAGE, sampled where the arm stood still for 0.5 s.");
   flags.add_positional("IMAGE", "a file, a folder or a quoted glob", images);
   flags.add("camera", "the camera's calibration file (esm-calibrate)", camera_file, "FILE");
   flags.add("target", "the target file (esm-calibration-target); an AprilGrid has no 180-degree ambiguity",
             target_file, "FILE");
   flags.add("flange-poses", std::string("CSV: ") + kFlangeHeader, flange_file, "FILE");
+  flags.add("log", "an LCM log with JOINT_STATE and IMAGE instead of images and --flange-poses", log, "FILE");
   flags.add("max-rms", "drop a view whose pose reprojects worse than this, px", max_rms, "PX");
   flags.add("out", "samples file to write", out, "FILE");
   if (const auto exit = flags.parse(argc, argv)) return *exit;
-  if (images.empty() || camera_file.empty() || target_file.empty() || flange_file.empty() || out.empty()) {
-    std::fprintf(stderr, "esm-handeye collect: give IMAGE..., --camera, --target, --flange-poses and --out\n"
-                         "(see esm-handeye collect --help)\n");
+  const bool from_files = !images.empty() && !flange_file.empty() && log.empty();
+  const bool from_log = images.empty() && flange_file.empty() && !log.empty();
+  if (camera_file.empty() || target_file.empty() || out.empty() || (!from_files && !from_log)) {
+    std::fprintf(stderr, "esm-handeye collect: give --camera, --target, --out and either IMAGE... with --flange-poses "
+                         "or --log\n(see esm-handeye collect --help)\n");
     return 2;
   }
   try {
+    if (from_log) return collect_log(log, camera_file, target_file, out);
     const esm::CameraCalibration camera = esm::load_camera_calibration(camera_file);
     const std::map<std::string, Eigen::Isometry3d> flange = load_flange_poses(flange_file);
     esm::TargetDetector detector(esm::load_target_file(target_file));

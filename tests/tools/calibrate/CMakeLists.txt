@@ -18,3 +18,12 @@ if(ESM_DEBIAN_PYTHON)
       --bin $<TARGET_FILE_DIR:esm-calibrate> --out ${CMAKE_CURRENT_BINARY_DIR}/walkthrough --views 20 --samples 12)
   set_tests_properties(calibration_walkthrough_recovers_the_simulated_camera_and_eMc PROPERTIES LABELS accuracy)
 endif()
+
+# collect --log on a log written here (JOINT_STATE and rendered IMAGEs), then solve.
+esm_add_test(test_handeye_log_collect
+  SOURCES log_collect_test.cpp
+  LIBS esm_vision_calibration esm_render esm_scene esm_messages opencv_core
+  LABELS accuracy)
+target_compile_definitions(test_handeye_log_collect PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes"
+  ESM_BIN_DIR="$<TARGET_FILE_DIR:esm-handeye>")
+add_dependencies(test_handeye_log_collect esm-handeye)

@@ -3,9 +3,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 # Calibration's contracts on exact or drawn data: files, validation, warnings, hand-eye algebra.
 esm_add_test(test_vision_calibration
   SOURCES calibration_target_test.cpp camera_calibrator_test.cpp hand_eye_test.cpp hand_eye_collector_test.cpp
-  LIBS esm_vision_calibration esm_vision esm_render esm_scene opencv_calib3d opencv_imgcodecs
+  LIBS esm_vision_calibration esm_vision esm_render esm_scene esm_sim_arm opencv_calib3d opencv_imgcodecs
   LABELS unit)
-target_compile_definitions(test_vision_calibration PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes")
+target_compile_definitions(test_vision_calibration PRIVATE ESM_SCENE_DIR="${PROJECT_SOURCE_DIR}/scene/scenes"
+  ESM_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/sim/robots")
 
 # Measured accuracy: rendered AprilGrids and a simulated hand-eye rig with known truth, OpenCV's own
 # chessboard photos (skipped when ../shared/data is absent), and servoing with the recovered camera.

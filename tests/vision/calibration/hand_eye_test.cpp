@@ -13,6 +13,7 @@
 
 #include "esm/hand_eye.hpp"
 #include "esm/hand_eye_files.hpp"
+#include "esm/robot_model.hpp"
 #include "esm/se3.hpp"
 #include "../vision_test_support.hpp"
 
@@ -175,6 +176,23 @@ TEST(HandEyeFiles, AnEMcWrittenAsAnOpenCvMatrixIsReplacedWhole) {
   EXPECT_TRUE(load_eMc(dir / "out.yaml").isApprox(kEMc, 1e-8));
   cv::FileStorage fs(dir / "out.yaml", cv::FileStorage::READ);
   EXPECT_DOUBLE_EQ(static_cast<double>(fs["speed_limit"]), 0.25);
+}
+
+// The shipped UR5e robot file, rewritten with a calibrated eMc, is what the arm simulation reads: the
+// new eMc and every other value as before.
+TEST(HandEyeFiles, TheArmReadsTheRewrittenRobotFileWithOnlyEMcChanged) {
+  const test::ScratchDir dir("handeye_ur5e");
+  const std::string shipped = ESM_ROBOTS_DIR "/ur5e.yaml";
+  write_robot_file(shipped, dir / "ur5e.yaml", kEMc);
+  const RobotModel before = load_robot(shipped);
+  const RobotModel after = load_robot(dir / "ur5e.yaml");
+  EXPECT_TRUE(after.eMc.isApprox(kEMc, 1e-8));
+  EXPECT_FALSE(before.eMc.isApprox(kEMc, 1e-3));
+  EXPECT_TRUE(after.T_world_base.isApprox(before.T_world_base, 1e-12));
+  EXPECT_EQ(after.name, before.name);
+  EXPECT_EQ(after.joint_max, before.joint_max);
+  EXPECT_EQ(after.start_joints, before.start_joints);
+  EXPECT_EQ(after.singularity_stop, before.singularity_stop);
 }
 
 TEST(HandEyeFiles, AnUnterminatedEMcIsRefusedAndNothingIsWritten) {
