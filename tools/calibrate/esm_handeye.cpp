@@ -37,7 +37,7 @@ void usage() {
       "Usage: esm-handeye collect|solve [FLAGS]   (esm-handeye COMMAND --help for the flags)\n"
       "  collect  images of a fixed target taken from a camera on the flange, with the flange pose of each\n"
       "           image (%s, metres and a unit quaternion w x y z: joint_state_t's flange_position and\n"
-      "           flange_orientation), into a samples file\n"
+      "           flange_orientation), or an LCM log of JOINT_STATE and IMAGE (--log), into a samples file\n"
       "  solve    eMc = T_flange_camera from a samples file, by Tsai, Park, Horaud, Andreff and Daniilidis\n"
       "           side by side with their residuals; --out writes it into a robot file (key eMc)\n"
       "Exit status: 0 done, 1 the data give no answer (or only a warned one with --strict), 2 usage error.\n",
