@@ -7,6 +7,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -120,6 +121,24 @@ TEST(HandEyeLogCollect, SamplesWhereTheArmStoodStillAndSolvesEMcFromThem) {
   std::printf("eMc from the log: %.3f mm, %.4f deg from the truth\n", error_mm, error_deg);
   EXPECT_LT(error_mm, 1.0);
   EXPECT_LT(error_deg, 0.1);
+
+  // The same log cut in the middle of an event: what comes before the cut still counts, and the
+  // cut is reported.
+  const auto size = std::filesystem::file_size(dir / "run.lcmlog");
+  std::filesystem::copy_file(dir / "run.lcmlog", dir / "cut.lcmlog");
+  std::filesystem::resize_file(dir / "cut.lcmlog", size / 2 + 7);
+  const std::string cut = bin + "/esm-handeye collect --log " + (dir / "cut.lcmlog") + " --camera " +
+                          (dir / "camera.yaml") + " --target " + (dir / "grid.yaml") + " --out " +
+                          (dir / "cut.csv") + " 2>&1";
+  std::string output;
+  FILE* pipe = popen(cut.c_str(), "r");
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  EXPECT_EQ(pclose(pipe), 0) << output;
+  EXPECT_NE(output.find("the log is cut short"), std::string::npos) << output;
+  const std::size_t kept = load_hand_eye_samples(dir / "cut.csv").size();
+  EXPECT_GE(kept, 2u);
+  EXPECT_LT(kept, places.size());
 }
 
 }  // namespace
