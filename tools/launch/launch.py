@@ -7,8 +7,8 @@ The simulator starts disarmed (docs/drivers.md); launch arms it once valid FEATU
 (esm-driver-command arm --wait-features), or at once with --arm-at-start. --robot ur5e runs the
 simulated arm instead of the free camera.
 
-Scenario files (scenarios/*.conf) hold 'key: value' lines: scene, start, desired, law, gain, timeout,
-desired_file; flags override them. teach.py and replay.py reuse the process handling below.
+Scenario files (scenarios/*.conf) hold 'name: value' lines whose names are launch's own flags (scene,
+start, desired, law, gain, timeout, desired-file, ...); flags given on the command line override them. teach.py and replay.py reuse the process handling below.
 """
 import argparse
 import datetime
@@ -32,16 +32,21 @@ def read_scenario(name):
     if not path.exists():
         known = sorted(p.stem for p in (Path(__file__).parent / "scenarios").glob("*.conf"))
         sys.exit(f"launch: no scenario '{name}' (known: {', '.join(known)})")
+    # The grammar of every --config file of the processes (common/flag_parser.hpp): "name: value" or
+    # "name = value", '#' comments, a key at most once; the names are launch's own flag names.
     values = {}
     for number, line in enumerate(path.read_text().splitlines(), 1):
         line = line.split("#", 1)[0].strip()
         if not line:
             continue
-        key, sep, value = line.partition(":")
-        if not sep:
-            sys.exit(f"launch: {path}:{number}: expected 'key: value'")
-        values[key.strip()] = value.strip()
-    return values
+        cut = min((i for i in (line.find(":"), line.find("=")) if i >= 0), default=-1)
+        if cut < 0:
+            sys.exit(f"launch: {path}:{number}: expected 'name: value'")
+        key, value = line[:cut].strip().removeprefix("--"), line[cut + 1:].strip().strip('"')
+        if key in values:
+            sys.exit(f"launch: {path}:{number}: '{key}' is set twice")
+        values[key] = (value, number)
+    return path, values
 
 
 def negatives_as_values(argv):
@@ -84,16 +89,28 @@ def parse_args(argv):
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
                    help="build folder holding bin/esm-* (default ESM_BUILD_DIR or build/)")
     p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
-    args = p.parse_args(negatives_as_values(argv))
-    scenario = read_scenario(args.scenario)
-    pick = lambda flag, key, default=None: flag if flag is not None else scenario.get(key, default)
-    args.law = pick(args.law, "law", "pmj")
-    args.start = pick(args.start, "start", "0,0,-1,0,0,0")
-    args.desired = pick(args.desired, "desired", "0,0,-1,0,0,0")
-    args.desired_file = pick(args.desired_file, "desired_file")
-    args.gain = float(pick(args.gain, "gain", 0.5))
-    args.timeout = float(pick(args.timeout, "timeout", 60))
-    scene = Path(scenario.get("scene", "scene/scenes/default.yaml"))
+    p.add_argument("--scene", default="scene/scenes/default.yaml", help="scene file (relative to the repository)")
+    argv = negatives_as_values(argv)
+    # The scenario file holds defaults for launch's own flags, under the same names; flags override it.
+    path, scenario = read_scenario(p.parse_known_args(argv)[0].scenario)
+    flags = {a.option_strings[0].removeprefix("--"): a for a in p._actions if a.option_strings}
+    defaults = {}
+    for key, (value, number) in scenario.items():
+        action = flags.get(key)
+        if action is None or key == "scenario":
+            sys.exit(f"launch: {path}:{number}: unknown setting '{key}' (one of launch's flags: tools/esm launch --help)")
+        try:
+            defaults[action.dest] = action.type(value) if action.type else value
+        except ValueError:
+            sys.exit(f"launch: {path}:{number}: '{value}' is not a valid --{key}")
+    p.set_defaults(**defaults)
+    args = p.parse_args(argv)
+    args.law = args.law or "pmj"
+    args.start = args.start or "0,0,-1,0,0,0"
+    args.desired = args.desired or "0,0,-1,0,0,0"
+    args.gain = 0.5 if args.gain is None else args.gain
+    args.timeout = 60.0 if args.timeout is None else args.timeout
+    scene = Path(args.scene)
     args.scene = str(scene if scene.is_absolute() else ROOT / scene)
     return args
 
