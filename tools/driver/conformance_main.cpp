@@ -260,6 +260,9 @@ int check_driver(Bus& bus) {
   bool ignored = true;
   for (std::size_t i = mark; i < bus.poses.size(); ++i) ignored = ignored && bus.poses[i].twist.dot(forward) > 0.0;
   bus.run(0.15, kControllerA, forward);
+  // The count arrives with the driver's next status (10 Hz), later on a loaded machine.
+  const std::int64_t status_end = monotonic_ns() + 1'000'000'000;
+  while (bus.status->refused_stale_seq < stale_before + 20 && monotonic_ns() < status_end) bus.run(0.05, kControllerA, forward);
   r.rule("seq order", ignored && bus.status->refused_stale_seq >= stale_before + 20,
          fmt("20 replayed twists dropped as stale (%.0f counted), no reversal", double(bus.status->refused_stale_seq - stale_before)));
 
