@@ -23,11 +23,7 @@
 namespace esm {
 namespace {
 
-Eigen::Isometry3d pose(double tx, double ty, double tz, double rx, double ry, double rz) {
-  Vector6d v;
-  v << tx, ty, tz, rx, ry, rz;
-  return pose_from_vector(v);
-}
+using test::pose;
 
 template <typename Message>
 void write(lcm::LogFile& log, std::int64_t& number, std::int64_t timestamp_us, const std::string& channel,
@@ -64,16 +60,7 @@ TEST(HandEyeLogCollect, SamplesWhereTheArmStoodStillAndSolvesEMcFromThem) {
     places.push_back(test::view_pose(test::grid_centre(grid), uniform(0.35, 0.5), uniform(10.0, 35.0) * std::numbers::pi / 180,
                                      uniform(0.0, 2 * std::numbers::pi), uniform(-0.6, 0.6), 0.0, 0.0));
   }
-  auto T_target_camera_at = [&](double t) {
-    const int k = std::min(static_cast<int>(t / 2.0), static_cast<int>(places.size()) - 1);
-    const double f = std::clamp(t - 2.0 * k, 0.0, 1.0);
-    const Eigen::Isometry3d& from = places[k == 0 ? 0 : k - 1];
-    const Eigen::Isometry3d& to = places[k];
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(from.linear()).slerp(f, Eigen::Quaterniond(to.linear())).toRotationMatrix();
-    T.translation() = (1 - f) * from.translation() + f * to.translation();
-    return T;
-  };
+  auto T_target_camera_at = [&](double t) { return test::pose_between_places(places, t); };
   {
     RenderOptions options;
     options.distort = true;

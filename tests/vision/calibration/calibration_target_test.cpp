@@ -14,6 +14,7 @@
 #include "esm/target_detection.hpp"
 #include "esm/target_image.hpp"
 #include "../vision_test_support.hpp"
+#include "calibration_test_support.hpp"
 
 namespace esm {
 namespace {
@@ -23,14 +24,7 @@ std::string write(const test::ScratchDir& dir, const std::string& name, const st
   return dir / name;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(CalibrationTarget, TargetFilesRoundTripBothKinds) {
   const test::ScratchDir dir("calib_target");

@@ -2,7 +2,11 @@
 // Shared by the calibration tests: a camera with known intrinsics, an AprilGrid, and views of it from
 // poses a person calibrating would take (tilted, near and far, the target pushed into the corners).
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -16,6 +20,35 @@
 #include "esm/target_detection.hpp"
 
 namespace esm::test {
+
+inline Eigen::Isometry3d pose(double tx, double ty, double tz, double rx, double ry, double rz) {
+  Vector6d v;
+  v << tx, ty, tz, rx, ry, rz;
+  return pose_from_vector(v);
+}
+
+// The words an std::invalid_argument from f carries, or "" when f does not throw one.
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A rig that moves between places: 1 s of motion (slerp and lerp) from the previous place, then 1 s
+// still at each; at time t (s) from the first.
+inline Eigen::Isometry3d pose_between_places(const std::vector<Eigen::Isometry3d>& places, double t) {
+  const int k = std::min(static_cast<int>(t / 2.0), static_cast<int>(places.size()) - 1);
+  const double f = std::clamp(t - 2.0 * k, 0.0, 1.0);
+  const Eigen::Isometry3d& from = places[k == 0 ? 0 : k - 1];
+  const Eigen::Isometry3d& to = places[k];
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(from.linear()).slerp(f, Eigen::Quaterniond(to.linear())).toRotationMatrix();
+  T.translation() = (1 - f) * from.translation() + f * to.translation();
+  return T;
+}
 
 inline CameraCalibration true_camera(bool distorted) {
   CameraCalibration camera;

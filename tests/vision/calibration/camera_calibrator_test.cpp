@@ -50,14 +50,7 @@ std::vector<TargetView> exact_views(const CameraCalibration& camera, int count) 
   return views;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 bool has_warning(const CameraCalibrationResult& r, const std::string& text) {
   for (const std::string& w : r.warnings) {

@@ -158,16 +158,7 @@ TEST(HandEyeSimulation, CollectorOnAStreamRecordsOneSamplePerPlaceAndRecoversEMc
   const Scene scene = aprilgrid_scene(grid, camera);
   const std::vector<Eigen::Isometry3d> places = rig_views(12, 35.0 / kDeg, 0.6, 21);
   // The flange pose at time t: moving from place k-1 to place k during [2k, 2k + 1), still until 2k + 2.
-  auto T_target_camera_at = [&](double t) {
-    const int k = std::min(static_cast<int>(t / 2.0), static_cast<int>(places.size()) - 1);
-    const double f = std::clamp(t - 2.0 * k, 0.0, 1.0);
-    const Eigen::Isometry3d& from = places[k == 0 ? 0 : k - 1];
-    const Eigen::Isometry3d& to = places[k];
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(from.linear()).slerp(f, Eigen::Quaterniond(to.linear())).toRotationMatrix();
-    T.translation() = (1 - f) * from.translation() + f * to.translation();
-    return T;
-  };
+  auto T_target_camera_at = [&](double t) { return test::pose_between_places(places, t); };
   auto T_base_flange_at = [&](double t) { return true_T_base_target() * T_target_camera_at(t) * true_eMc().inverse(); };
   HandEyeCollector collector;
   std::mt19937 rng(5);

@@ -16,15 +16,12 @@
 #include "esm/robot_model.hpp"
 #include "esm/se3.hpp"
 #include "../vision_test_support.hpp"
+#include "calibration_test_support.hpp"
 
 namespace esm {
 namespace {
 
-Eigen::Isometry3d pose(double tx, double ty, double tz, double rx, double ry, double rz) {
-  Vector6d v;
-  v << tx, ty, tz, rx, ry, rz;
-  return pose_from_vector(v);
-}
+using test::pose;
 
 const Eigen::Isometry3d kEMc = pose(0.03, -0.05, 0.08, 0.1, -0.2, 0.15);
 const Eigen::Isometry3d kBaseTarget = pose(0.5, -0.1, 0.0, 3.0, 0.1, 0.0);
