@@ -55,34 +55,30 @@ Recovery calibrate_rendered(bool distorted, double noise_sigma, const char* what
 }
 
 // Tolerances: the bounds, each 2-3x over what was measured (docs/calibration.md).
-TEST(RenderedGridCalibration, PinholeViewsGiveBackTheIntrinsics) {
-  const Recovery r = calibrate_rendered(false, 0.0, "pinhole, no noise");
+void expect_intrinsics_within_bounds(const Recovery& r) {
   EXPECT_GE(r.result.view_names.size(), 20u);
   EXPECT_LT(r.fx_error_percent, 0.3);
   EXPECT_LT(r.fy_error_percent, 0.3);
   EXPECT_LT(r.cx_error_px, 1.0);
   EXPECT_LT(r.cy_error_px, 1.0);
+}
+
+TEST(RenderedGridCalibration, PinholeViewsGiveBackTheIntrinsics) {
+  const Recovery r = calibrate_rendered(false, 0.0, "pinhole, no noise");
+  expect_intrinsics_within_bounds(r);
   EXPECT_LE(r.result.rms_px, 0.15);
 }
 
 TEST(RenderedGridCalibration, DistortedViewsGiveBackTheIntrinsicsAndK1) {
   const Recovery r = calibrate_rendered(true, 0.0, "distorted, no noise");
-  EXPECT_GE(r.result.view_names.size(), 20u);
-  EXPECT_LT(r.fx_error_percent, 0.3);
-  EXPECT_LT(r.fy_error_percent, 0.3);
-  EXPECT_LT(r.cx_error_px, 1.0);
-  EXPECT_LT(r.cy_error_px, 1.0);
+  expect_intrinsics_within_bounds(r);
   EXPECT_LT(r.k1_error_percent, 5.0);
   EXPECT_LE(r.result.rms_px, 0.15);
 }
 
 TEST(RenderedGridCalibration, NoisyDistortedViewsStayWithinTheBounds) {
   const Recovery r = calibrate_rendered(true, 0.5, "distorted, 0.5 grey-level noise");
-  EXPECT_GE(r.result.view_names.size(), 20u);
-  EXPECT_LT(r.fx_error_percent, 0.3);
-  EXPECT_LT(r.fy_error_percent, 0.3);
-  EXPECT_LT(r.cx_error_px, 1.0);
-  EXPECT_LT(r.cy_error_px, 1.0);
+  expect_intrinsics_within_bounds(r);
   EXPECT_LT(r.k1_error_percent, 5.0);
 }
 
