@@ -1,5 +1,6 @@
 # esm_common: what every process shares, below everything else: the flag parser, the clocks and the
-# fixed-rate schedule, clean stops on SIGINT/SIGTERM, and the lock-free latest-value hand-off.
+# fixed-rate schedule, clean stops on SIGINT/SIGTERM, the lock-free latest-value hand-off, and the
+# bounded reading of input files.
 # The standard library and POSIX only.
 add_library(esm_common
   src/flag_parser.cpp
@@ -8,6 +9,7 @@ add_library(esm_common
   src/data_files.cpp
   src/rate_limited_log.cpp
   src/csv_writer.cpp
+  src/text_file.cpp
   src/process_main.cpp)
 target_include_directories(esm_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(esm_common PRIVATE CLI11::CLI11 esm_warnings)

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "esm/text_file.hpp"
+
 namespace esm {
 namespace {
 
@@ -150,7 +152,16 @@ std::unique_ptr<CLI::App> FlagParser::command_line(std::vector<std::string>& pos
   app->config_formatter(std::make_shared<NameValueConfig>());
   app->allow_config_extras(CLI::config_extras_mode::error);
   app->set_config("--config", "", "configuration file")
-      ->check(CLI::ExistingFile)
+      ->check(CLI::Validator(
+          [](const std::string& path) {
+            try {
+              check_text_file(path);
+            } catch (const std::runtime_error& e) {
+              return "'" + path + "': " + e.what();
+            }
+            return std::string();
+          },
+          "FILE"))
       ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
   for (const Flag& f : flags_) {
     CLI::Option* option = f.is_switch ? app->add_flag("--" + f.name, f.help) : app->add_option("--" + f.name, f.help);

@@ -3,8 +3,9 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
+
+#include "esm/yaml_file.hpp"
 
 namespace esm {
 
@@ -46,14 +47,12 @@ void validate(const CameraCalibration& calibration) {
 }
 
 CameraCalibration load_camera_calibration(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("calibration '" + path + "': no such file");
   cv::FileStorage fs;
   try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("calibration '" + path + "': not a readable YAML/XML file (" + e.msg + ")");
+    fs = open_yaml_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("calibration '" + path + "': " + e.what());
   }
-  if (!fs.isOpened()) throw std::runtime_error("calibration '" + path + "': cannot open the file");
   auto require = [&](const char* key) {
     cv::FileNode node = fs[key];
     if (node.empty()) throw std::runtime_error("calibration '" + path + "': missing key '" + key + "'");

@@ -7,6 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "esm/yaml_file.hpp"
+
 namespace esm {
 
 void validate(const Scene& scene) {
@@ -100,10 +102,8 @@ Tag read_tag(const cv::FileNode& node, std::size_t index) {
 
 Scene load_scene(const std::string& path) {
   const std::string where = "scene '" + path + "': ";
-  if (!std::filesystem::exists(path)) throw std::runtime_error(where + "no such file");
   try {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw std::runtime_error("cannot open the file");
+    const cv::FileStorage fs = open_yaml_file(path);
     Scene scene;
     scene.camera = read_camera(fs["camera"], std::filesystem::path(path).parent_path());
     const cv::FileNode tags = fs["tags"];
@@ -113,7 +113,7 @@ Scene load_scene(const std::string& path) {
     validate(scene);
     return scene;
   } catch (const cv::Exception& e) {
-    throw std::runtime_error(where + "not a readable YAML file: " + e.msg);
+    throw std::runtime_error(where + "not a readable scene: " + e.msg);
   } catch (const std::exception& e) {
     throw std::runtime_error(where + e.what());
   }

@@ -9,7 +9,7 @@ add_library(esm_sim_arm
   src/robot_model.cpp)
 target_include_directories(esm_sim_arm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_include_directories(esm_sim_arm SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(esm_sim_arm PUBLIC esm_math esm_driver PRIVATE esm_common ${orocos_kdl_LIBRARIES} opencv_core esm_warnings)
+target_link_libraries(esm_sim_arm PUBLIC esm_math esm_driver PRIVATE esm_common esm_scene ${orocos_kdl_LIBRARIES} opencv_core esm_warnings)
 
 # The robot files, where data_files.hpp looks for them beside the binaries.
 file(GLOB robot_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../robots/*.yaml)

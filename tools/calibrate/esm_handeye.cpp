@@ -9,7 +9,6 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -25,6 +24,7 @@
 #include "esm/hand_eye_files.hpp"
 #include "esm/image_files_source.hpp"
 #include "esm/se3.hpp"
+#include "esm/text_file.hpp"
 #include "esm/target_detection.hpp"
 #include "log_collect.hpp"
 
@@ -46,8 +46,12 @@ void usage() {
 
 // image name -> T_base_flange, from the flange pose CSV.
 std::map<std::string, Eigen::Isometry3d> load_flange_poses(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("flange poses '" + path + "': cannot read the file");
+  std::istringstream in;
+  try {
+    in.str(esm::read_text_file(path));
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument("flange poses '" + path + "': " + e.what());
+  }
   std::map<std::string, Eigen::Isometry3d> poses;
   std::string line;
   int number = 0;

@@ -15,4 +15,4 @@ add_library(esm_vision_calibration
 target_include_directories(esm_vision_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_vision_calibration
   PUBLIC esm_vision esm_scene esm_math opencv_core
-  PRIVATE esm_scene_tag_family apriltag::apriltag apriltag::apriltag-utils opencv_imgproc opencv_calib3d esm_warnings)
+  PRIVATE esm_common esm_scene_tag_family apriltag::apriltag apriltag::apriltag-utils opencv_imgproc opencv_calib3d esm_warnings)

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "esm/text_file.hpp"
+
 namespace esm {
 
 void normalise(DesiredFeatures& desired) {
@@ -66,8 +68,12 @@ Number parse_field(const std::string& field, const char* what, const std::string
 }  // namespace
 
 DesiredFeatures load_desired_features(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read desired features from '" + path + "'");
+  std::istringstream in;
+  try {
+    in.str(read_text_file(path));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("desired features '" + path + "': " + e.what());
+  }
   DesiredFeatures desired;
   std::string line;
   static constexpr const char* kNames[] = {"tag_id", "corner", "u", "v", "x", "y", "z"};

@@ -1,12 +1,12 @@
 #include "esm/robot_model.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
 
 #include "esm/data_files.hpp"
+#include "esm/yaml_file.hpp"
 
 namespace esm {
 namespace {
@@ -63,15 +63,12 @@ void validate(const RobotModel& r) {
 }
 
 RobotModel load_robot(const std::string& path) {
-  // Checked first: OpenCV would also print its own error line for a missing file.
-  require(std::filesystem::is_regular_file(path), "cannot read the robot file '" + path + "'");
   cv::FileStorage fs;
   try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+    fs = open_yaml_file(path);
+  } catch (const std::runtime_error& e) {
     throw std::invalid_argument("robot file '" + path + "': " + e.what());
   }
-  require(fs.isOpened(), "cannot read the robot file '" + path + "'");
   RobotModel r;
   const cv::FileNode root = fs.root();
   require(root.isMap(), "robot file '" + path + "': expected a map of keys");

@@ -82,7 +82,7 @@ TEST(ExperimentCli, APointsFileRowThatIsNotThreeFiniteDistinctNumbersIsRefusedWi
 TEST(ExperimentCli, MissingPointsFileIsAClearError) {
   const Outcome outcome = run("ibvs --points /no/such/points.csv");
   EXPECT_NE(outcome.exit_code, 0);
-  EXPECT_NE(outcome.output.find("cannot open points file '/no/such/points.csv'"), std::string::npos) << outcome.output;
+  EXPECT_NE(outcome.output.find("points file '/no/such/points.csv': no such file"), std::string::npos) << outcome.output;
 }
 
 TEST(ExperimentCli, BadPointsRowNamesTheLine) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "esm/csv_writer.hpp"
+#include "esm/text_file.hpp"
 
 namespace esm::cli {
 
@@ -31,8 +32,12 @@ std::optional<double> number(const std::string& field) {
 }  // namespace
 
 Eigen::Matrix3Xd read_points_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open points file '" + path.string() + "'");
+  std::istringstream in;
+  try {
+    in.str(read_text_file(path));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("points file '" + path.string() + "': " + e.what());
+  }
   std::vector<Eigen::Vector3d> points;
   std::string line;
   bool first_row = true;

@@ -3,11 +3,11 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
-#include <filesystem>
 #include <set>
 #include <stdexcept>
 
 #include "esm/tag_family.hpp"
+#include "esm/yaml_file.hpp"
 
 namespace esm {
 
@@ -124,14 +124,11 @@ CalibrationTarget read_target(const cv::FileStorage& fs) {
 
 CalibrationTarget load_target_file(const std::string& path) {
   const std::string where = "target file '" + path + "': ";
-  if (!std::filesystem::exists(path)) throw std::invalid_argument(where + "no such file");
   try {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw std::invalid_argument("cannot open the file");
-    return read_target(fs);
+    return read_target(open_yaml_file(path));
   } catch (const cv::Exception& e) {
-    throw std::invalid_argument(where + "not a readable YAML file (" + e.msg + ")");
-  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + "not a readable target (" + e.msg + ")");
+  } catch (const std::exception& e) {
     throw std::invalid_argument(where + e.what());
   }
 }

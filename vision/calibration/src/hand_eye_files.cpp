@@ -3,8 +3,6 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -12,6 +10,8 @@
 
 #include "esm/calibration_file.hpp"
 #include "esm/se3.hpp"
+#include "esm/text_file.hpp"
+#include "esm/yaml_file.hpp"
 
 namespace esm {
 
@@ -22,11 +22,11 @@ constexpr const char* kHeader =
     "camera_target_tx,camera_target_ty,camera_target_tz,camera_target_rx,camera_target_ry,camera_target_rz";
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("'" + path + "': cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_text_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("'" + path + "': " + e.what());
+  }
 }
 
 std::string pose_list(const Eigen::Isometry3d& T) {
@@ -147,8 +147,7 @@ std::string with_eMc(const std::string& text, const Eigen::Isometry3d& T_flange_
 Eigen::Isometry3d load_eMc(const std::string& path) {
   const std::string where = "robot file '" + path + "': ";
   try {
-    cv::FileStorage fs(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) throw std::runtime_error(where + "cannot open it");
+    const cv::FileStorage fs = open_yaml_file(path);
     const cv::FileNode node = fs["eMc"];
     if (!node.isSeq() || node.size() != 6) throw std::runtime_error(where + "eMc must be [tx, ty, tz, rx, ry, rz]");
     Vector6d v;
@@ -159,7 +158,9 @@ Eigen::Isometry3d load_eMc(const std::string& path) {
     if (!v.allFinite()) throw std::runtime_error(where + "eMc is not finite");
     return pose_from_vector(v);
   } catch (const cv::Exception& e) {
-    throw std::runtime_error(where + "not readable YAML (" + e.msg + ")");
+    throw std::runtime_error(where + "not a readable robot file (" + e.msg + ")");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(where + e.what());
   }
 }
 
@@ -169,11 +170,9 @@ void write_robot_file(const std::string& in_path, const std::string& out_path, c
   if (!in_path.empty()) {
     text = read_text(in_path);
     try {
-      cv::FileStorage fs(in_path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-      if (!fs.isOpened()) throw std::runtime_error("robot file '" + in_path + "': cannot open it");
-      keys = top_level_keys(fs);
-    } catch (const cv::Exception& e) {
-      throw std::runtime_error("robot file '" + in_path + "': not readable YAML (" + e.msg + ")");
+      keys = top_level_keys(parse_yaml_text(text));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("robot file '" + in_path + "': " + e.what());
     }
   }
   keys.insert("eMc");
@@ -184,8 +183,7 @@ void write_robot_file(const std::string& in_path, const std::string& out_path, c
     throw std::runtime_error("robot file '" + in_path + "': " + e.what());
   }
   write_file_atomically(out_path, updated, [&](const std::string& written) {
-    cv::FileStorage fs(written, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-    if (top_level_keys(fs) != keys) throw std::runtime_error("the rewritten file's keys differ from the original's");
+    if (top_level_keys(open_yaml_file(written)) != keys) throw std::runtime_error("the rewritten file's keys differ from the original's");
     const Eigen::Isometry3d back = load_eMc(written);
     if (!back.isApprox(T_flange_camera, 1e-6)) throw std::runtime_error("eMc read back differs");
   });
