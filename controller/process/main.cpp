@@ -184,10 +184,14 @@ int run(const ProcessConfig& pc) {
   const int max_points = config.max_points;
   NewFrameFilter new_frames(pc.camera_id);
   std::atomic<std::int64_t> frames_refused{0};
+  // Until when the loop commands zero: two senders publish frames for the camera followed
+  // (NewFrameFilter). Neither is followed, since the frames mix two views; set by the LCM thread.
+  std::atomic<std::int64_t> second_sender_until_ns{0};
   RateLimitedLog refusals("esm-controller");
   Receiver<features_t> features(lcm, pc.features_channel, "esm-controller", [&](const features_t& msg) {
-    if (const auto verdict = new_frames.check(msg.camera_id, msg.seq, msg.utime); verdict != NewFrameFilter::Verdict::accepted) {
+    if (const auto verdict = new_frames.check(msg.camera_id, msg.seq, msg.utime, monotonic_ns()); verdict != NewFrameFilter::Verdict::accepted) {
       frames_refused.store(new_frames.refused(), std::memory_order_relaxed);
+      second_sender_until_ns.store(new_frames.second_sender_until_ns(), std::memory_order_relaxed);
       refusals.report("features seq " + std::to_string(msg.seq) + " not stepped: " + std::string(describe(verdict)),
                       monotonic_ns());
       return;
@@ -234,6 +238,7 @@ int run(const ProcessConfig& pc) {
   bool have_frame = false;
   ControllerState last_state = ControllerState::waiting;
   bool was_driver_stopped = false;
+  bool was_two_senders = false;
   std::int64_t seq = 0;
   for (; !stop_requested(); ++seq) {
     schedule.wait();
@@ -242,6 +247,11 @@ int run(const ProcessConfig& pc) {
     const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
     fill_twist_message(tick, realtime_us(), seq, twist);
     const bool driver_stopped = driver_stopped_flag.load();
+    const bool two_senders = !driver_stopped && wake_ns < second_sender_until_ns.load(std::memory_order_relaxed);
+    if (two_senders) {
+      for (int i = 0; i < 3; ++i) twist.v[i] = twist.omega[i] = 0.0;
+      twist.status = twist_t::STATUS_TWO_SENDERS;
+    }
     if (driver_stopped) {
       for (int i = 0; i < 3; ++i) twist.v[i] = twist.omega[i] = 0.0;
       twist.status = twist_t::STATUS_DRIVER_STOPPED;
@@ -251,6 +261,16 @@ int run(const ProcessConfig& pc) {
       was_driver_stopped = driver_stopped;
       std::fprintf(stderr, "esm-controller: %s\n", driver_stopped ? "the driver reports STOP: stopped, commanding zero"
                                                                    : "the driver is no longer stopped: servoing again");
+    }
+
+    if (two_senders != was_two_senders) {
+      was_two_senders = two_senders;
+      if (two_senders) {
+        std::fprintf(stderr, "esm-controller: two senders publish features for camera %d (two systems on one LCM URL?): "
+                             "commanding zero\n", pc.camera_id);
+      } else {
+        std::fprintf(stderr, "esm-controller: one sender of features again: servoing again\n");
+      }
     }
 
     if (tick.state != last_state) {
@@ -265,6 +285,11 @@ int run(const ProcessConfig& pc) {
       fill_status_message(tick, s,
                           {seq + 1, schedule.missed(), frames_refused.load(std::memory_order_relaxed), features.refused()},
                           twist.utime, status);
+      if (two_senders) {
+        status.state = controller_status_t::STATE_FAULT;
+        status.twist_status = twist.status;
+        status.message = "two senders publish FEATURES for this camera (two systems on one LCM URL?): commanding zero";
+      }
       if (driver_stopped) {
         status.state = controller_status_t::STATE_STOPPED;
         status.twist_status = twist.status;

@@ -47,7 +47,7 @@ class Recorder {
  public:
   explicit Recorder(const TeachConfig& c) : config_(c), new_frames_(c.camera_id) {}
   void on_features(const features_t& msg) {
-    if (const auto verdict = new_frames_.check(msg.camera_id, msg.seq, msg.utime); verdict != NewFrameFilter::Verdict::accepted) {
+    if (const auto verdict = new_frames_.check(msg.camera_id, msg.seq, msg.utime, monotonic_ns()); verdict != NewFrameFilter::Verdict::accepted) {
       log_.report("skipping features " + std::to_string(msg.seq) + " of camera " + std::to_string(msg.camera_id) + ": " +
                       std::string(describe(verdict)),
                   monotonic_ns());

@@ -25,6 +25,7 @@
 #include "esm/process_clock.hpp"
 #include "esm/process_main.hpp"
 #include "esm/publisher.hpp"
+#include "esm/rate_limited_log.hpp"
 #include "esm/receiver.hpp"
 #include "esm/scene.hpp"
 #include "esm/stop_signal.hpp"
@@ -141,8 +142,18 @@ int run(const SimConfig& c) {
   if (c.arm) gate.on_command(DriverCommand::arm, kAnyController, monotonic_ns());
   // Twists and commands reach the gate at the receiver's monotonic time; packets that do not decode
   // are refused by Receiver and counted in DRIVER_STATUS.
-  Receiver<twist_t> twists(lcm, c.twist_channel, "esm-sim",
-                           [&gate](const twist_t& m) { gate.on_twist(twist_command(m), monotonic_ns()); });
+  // A second controller on the bus (two systems on one URL, a replayed log) is refused by the gate and
+  // counted in DRIVER_STATUS; it is also said on stderr, once a second, without allocating.
+  RateLimitedLog other_controllers("esm-sim");
+  Receiver<twist_t> twists(lcm, c.twist_channel, "esm-sim", [&](const twist_t& m) {
+    const std::int64_t now_ns = monotonic_ns();
+    if (gate.on_twist(twist_command(m), now_ns) == TwistVerdict::other_controller) {
+      char line[160];
+      std::snprintf(line, sizeof line, "refusing twists of controller %lld: following %lld (another controller on this URL?)",
+                    static_cast<long long>(m.controller_id), static_cast<long long>(gate.commander()));
+      other_controllers.report(line, now_ns);
+    }
+  });
   std::int64_t unknown_commands = 0;  // decoded, but with a command code no driver knows
   Receiver<driver_command_t> commands(lcm, c.command_channel, "esm-sim", [&](const driver_command_t& m) {
     const std::optional<DriverCommand> command = driver_command(m);

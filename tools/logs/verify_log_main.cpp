@@ -120,8 +120,9 @@ Tally verify_run(const controller_config_t& config_msg, const std::vector<twist_
         if (commands_motion(step.status)) expected = step.twist;
       }
     }
-    // While the robot driver reports STOP, the controller commands zero whatever its features say.
-    const bool driver_stopped = t.status == twist_t::STATUS_DRIVER_STOPPED;
+    // While the robot driver reports STOP, or two senders publish for its camera, the controller
+    // commands zero whatever its features say.
+    const bool driver_stopped = t.status == twist_t::STATUS_DRIVER_STOPPED || t.status == twist_t::STATUS_TWO_SENDERS;
     if (driver_stopped) expected = Twist::Zero();
     bool same = driver_stopped || t.status == static_cast<std::int8_t>(expected_status);
     for (int i = 0; i < 3; ++i) same = same && same_bits(t.v[i], expected(i)) && same_bits(t.omega[i], expected(3 + i));

@@ -17,22 +17,34 @@ std::string_view describe(FrameProblem problem) {
   return "unknown problem";
 }
 
-NewFrameFilter::Verdict NewFrameFilter::check(int camera_id, std::int64_t seq, std::int64_t utime) {
-  Verdict verdict = Verdict::accepted;
+NewFrameFilter::Verdict NewFrameFilter::check(int camera_id, std::int64_t seq, std::int64_t utime, std::int64_t now_ns) {
   if (camera_id != camera_id_) {
-    verdict = Verdict::other_camera;
-  } else if (any_ && seq == seq_ && utime == utime_) {
-    verdict = Verdict::repeated;
-  } else if (any_ && !(utime > utime_ && seq != seq_)) {
-    verdict = Verdict::older;
-  }
-  if (verdict != Verdict::accepted) {
     ++refused_;
-    return verdict;
+    return Verdict::other_camera;
   }
-  any_ = true;
-  seq_ = seq;
-  utime_ = utime;
+  if (any_ && seq == seq_ && utime == utime_) {
+    ++refused_;
+    return Verdict::repeated;
+  }
+  const bool newer = !any_ || (utime > utime_ && seq != seq_);
+  const bool evidence = any_ && (seq == seq_ || (seq < seq_ && utime > utime_));
+  if (evidence) {
+    if (any_evidence_ && now_ns - evidence_ns_ < kSecondSenderWindow) conflict_until_ns_ = now_ns + kSecondSenderWindow;
+    any_evidence_ = true;
+    evidence_ns_ = now_ns;
+  }
+  // Followed through a conflict too, so that each sender's next frame is judged against the other's.
+  if (newer) {
+    any_ = true;
+    seq_ = seq;
+    utime_ = utime;
+  }
+  Verdict verdict = newer ? Verdict::accepted : Verdict::older;
+  if (second_sender(now_ns)) {
+    verdict = Verdict::second_sender;
+    ++second_sender_frames_;
+  }
+  if (verdict != Verdict::accepted) ++refused_;
   return verdict;
 }
 
@@ -42,6 +54,8 @@ std::string_view describe(NewFrameFilter::Verdict verdict) {
     case NewFrameFilter::Verdict::repeated: return "the same image sent again";
     case NewFrameFilter::Verdict::older: return "not newer than the last image (replayed or reordered)";
     case NewFrameFilter::Verdict::other_camera: return "from another camera";
+    case NewFrameFilter::Verdict::second_sender:
+      return "two senders publish frames for this camera (two systems on one LCM URL?): following neither";
   }
   return "unknown verdict";
 }

@@ -17,33 +17,88 @@ namespace esm {
 namespace {
 
 using Verdict = NewFrameFilter::Verdict;
+constexpr std::int64_t kNow = 5'000'000'000;  // ns, the receiver's clock
+constexpr std::int64_t kFrame = 33'333'333;   // ns and us/1000: a 30 Hz camera
 
 TEST(NewFrameFilter, TheSameImageSentAgainIsNotNew) {
   NewFrameFilter filter;
-  EXPECT_EQ(filter.check(0, 5, 1000), Verdict::accepted);
-  EXPECT_EQ(filter.check(0, 5, 1000), Verdict::repeated);
-  EXPECT_EQ(filter.check(0, 5, 1000), Verdict::repeated);
+  EXPECT_EQ(filter.check(0, 5, 1000, kNow), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 5, 1000, kNow), Verdict::repeated);
+  EXPECT_EQ(filter.check(0, 5, 1000, kNow), Verdict::repeated);
   EXPECT_EQ(filter.refused(), 2);
 }
 
 TEST(NewFrameFilter, AnOlderOrReorderedImageIsNotNew) {
   NewFrameFilter filter;
-  EXPECT_EQ(filter.check(0, 10, 2000), Verdict::accepted);
-  EXPECT_EQ(filter.check(0, 9, 1900), Verdict::older);   // reordered
-  EXPECT_EQ(filter.check(0, 11, 2000), Verdict::older);  // a new seq with the same exposure time
-  EXPECT_EQ(filter.check(0, 11, 2100), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 10, 2000, kNow), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 9, 1900, kNow), Verdict::older);   // reordered
+  EXPECT_EQ(filter.check(0, 11, 2000, kNow), Verdict::older);  // a new seq with the same exposure time
+  EXPECT_EQ(filter.check(0, 11, 2100, kNow), Verdict::accepted);
 }
 
 TEST(NewFrameFilter, ASenderThatRestartsFromSeqZeroWithLaterTimesIsFollowed) {
   NewFrameFilter filter;
-  EXPECT_EQ(filter.check(0, 500, 9000), Verdict::accepted);
-  EXPECT_EQ(filter.check(0, 0, 9500), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 500, 9000, kNow), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 0, 9500, kNow), Verdict::accepted);
 }
 
 TEST(NewFrameFilter, AnotherCamerasFramesAreRefused) {
   NewFrameFilter filter(2);
-  EXPECT_EQ(filter.check(0, 1, 100), Verdict::other_camera);
-  EXPECT_EQ(filter.check(2, 1, 100), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 1, 100, kNow), Verdict::other_camera);
+  EXPECT_EQ(filter.check(2, 1, 100, kNow), Verdict::accepted);
+}
+
+// Two visions publishing for camera 0 on one URL: frames of A (seq from 500) and B (seq from 0)
+// alternate, 1/60 s apart, their utimes interleaved as two live cameras' would be.
+TEST(NewFrameFilter, TwoSendersForOneCameraAreDetectedAndNeitherIsFollowed) {
+  NewFrameFilter filter;
+  std::int64_t now = kNow, utime = 1'000'000;
+  EXPECT_EQ(filter.check(0, 500, utime, now), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 501, utime += 33'333, now += kFrame), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 0, utime += 16'000, now += kFrame / 2), Verdict::accepted) << "one regress: a restart";
+  EXPECT_FALSE(filter.second_sender(now));
+  EXPECT_EQ(filter.check(0, 502, utime += 17'000, now += kFrame / 2), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 1, utime += 16'000, now += kFrame / 2), Verdict::second_sender) << "a second regress";
+  EXPECT_TRUE(filter.second_sender(now));
+  for (int i = 0; i < 60; ++i) {  // two seconds of both
+    EXPECT_EQ(filter.check(0, 503 + i, utime += 17'000, now += kFrame / 2), Verdict::second_sender);
+    EXPECT_EQ(filter.check(0, 2 + i, utime += 16'000, now += kFrame / 2), Verdict::second_sender);
+  }
+  EXPECT_EQ(filter.second_sender_frames(), 121);
+  // B is stopped: A alone is refused until a whole window has passed without evidence, then followed.
+  const std::int64_t last_evidence = now;
+  std::int64_t seq = 600;
+  while (now + kFrame < last_evidence + NewFrameFilter::kSecondSenderWindow) {
+    EXPECT_EQ(filter.check(0, seq++, utime += 33'333, now += kFrame), Verdict::second_sender);
+  }
+  now = last_evidence + NewFrameFilter::kSecondSenderWindow;
+  EXPECT_FALSE(filter.second_sender(now));
+  EXPECT_EQ(filter.check(0, seq++, utime += 33'333, now), Verdict::accepted);
+}
+
+TEST(NewFrameFilter, TheSameSeqWithAnotherExposureTimeIsASecondSender) {
+  NewFrameFilter filter;
+  std::int64_t now = kNow;
+  EXPECT_EQ(filter.check(0, 40, 1'000'000, now), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 40, 1'010'000, now += kFrame / 2), Verdict::older);
+  EXPECT_EQ(filter.check(0, 41, 1'033'333, now += kFrame / 2), Verdict::accepted);
+  EXPECT_EQ(filter.check(0, 41, 1'043'333, now += kFrame / 2), Verdict::second_sender);
+}
+
+TEST(NewFrameFilter, DroppedReorderedDuplicatedOrDelayedFramesOfOneSenderAreNeverASecondSender) {
+  NewFrameFilter filter;
+  std::int64_t now = kNow;
+  // seq k exposed at 1000 + 33 k ms; arrivals: 3 dropped, 6 before 5, 7 twice, 9 before 8, then late.
+  const int arrivals[] = {1, 2, 4, 6, 5, 7, 7, 9, 8, 10, 11, 11, 13, 12, 14};
+  for (int round = 0; round < 10; ++round) {
+    for (const int k : arrivals) {
+      const int seq = round * 20 + k;
+      const Verdict v = filter.check(0, seq, 1'000'000 + seq * 33'333, now += kFrame);
+      EXPECT_NE(v, Verdict::second_sender) << "seq " << seq;
+    }
+  }
+  EXPECT_FALSE(filter.second_sender(now));
+  EXPECT_EQ(filter.second_sender_frames(), 0);
 }
 
 FeaturePoint point(double z) { return {{1, 2}, 320.0, 240.0, 0.01, -0.02, z}; }

@@ -45,20 +45,39 @@ struct FeatureFrame {
 // (the sender's clock, compared only with that sender's earlier utimes) advances past the last
 // accepted frame's and its seq differs from it; a sender that restarts counts from seq 0 again, with
 // later utimes, and is accepted.
+//
+// Two senders for one camera (two systems started on one URL by mistake: two visions, both camera 0)
+// interleave two seq counters. One sender never sends the same seq with another utime, and sends a
+// lower seq with a later utime only when it restarts, so each of these is evidence of a second sender.
+// A restart gives one; a second evidence within kSecondSenderWindow means two senders. Then every
+// frame of the camera is refused (second_sender) until a whole window passes without evidence: the
+// frames are a mix of two cameras' views, and following either would be a guess. The controller then
+// commands zero and says why (twist_t STATUS_TWO_SENDERS). Reordered, duplicated, dropped and delayed
+// frames of one sender are never evidence (older, repeated, or a forward jump in seq).
 class NewFrameFilter {
  public:
-  enum class Verdict : std::uint8_t { accepted, repeated, older, other_camera };
+  enum class Verdict : std::uint8_t { accepted, repeated, older, other_camera, second_sender };
+  static constexpr std::int64_t kSecondSenderWindow = 1'000'000'000;  // ns
 
   // camera_id: the one camera followed; frames of any other are refused.
   explicit NewFrameFilter(int camera_id = 0) : camera_id_(camera_id) {}
-  Verdict check(int camera_id, std::int64_t seq, std::int64_t utime);
+  // now_ns: the receiver's monotonic clock at the frame's arrival.
+  Verdict check(int camera_id, std::int64_t seq, std::int64_t utime, std::int64_t now_ns);
   std::int64_t refused() const { return refused_; }
+  // Whether two senders were heard within the last window, at now_ns (the receiver's monotonic clock).
+  bool second_sender(std::int64_t now_ns) const { return now_ns < conflict_until_ns_; }
+  // Until when (the receiver's monotonic clock) frames are refused as second_sender; 0 before any.
+  std::int64_t second_sender_until_ns() const { return conflict_until_ns_; }
+  std::int64_t second_sender_frames() const { return second_sender_frames_; }
 
  private:
   int camera_id_;
   bool any_ = false;
-  std::int64_t seq_ = 0, utime_ = 0;
+  std::int64_t seq_ = 0, utime_ = 0;  // the newest frame heard from any sender
   std::int64_t refused_ = 0;
+  bool any_evidence_ = false;
+  std::int64_t evidence_ns_ = 0, conflict_until_ns_ = 0;
+  std::int64_t second_sender_frames_ = 0;
 };
 std::string_view describe(NewFrameFilter::Verdict verdict);
 
