@@ -28,3 +28,19 @@ while(system_tests)
   set_tests_properties(system.${name} PROPERTIES LABELS system TIMEOUT 90 PROCESSORS 2
     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endwhile()
+
+# Fault injection (docs/reliability.md): each case on its own ports in 7870-7899; a case with vision
+# behind esm-fault-proxy uses two (vision's URL on the port given, the rest on the next).
+set(fault_tests
+  fault_proxy_test drop 7870
+  fault_proxy_test duplicate 7872
+  fault_proxy_test reorder 7874
+  fault_proxy_test delay 7876)
+while(fault_tests)
+  list(POP_FRONT fault_tests name case port)
+  add_test(NAME system.${name}.${case}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py --build ${CMAKE_BINARY_DIR} --port ${port}
+            --case ${case})
+  set_tests_properties(system.${name}.${case} PROPERTIES LABELS system TIMEOUT 60 PROCESSORS 2
+    ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endwhile()

@@ -151,11 +151,12 @@ class Exporter {
     r << e.timestamp << m.utime << m.controller_id << int(m.state) << m.law << int(m.twist_status) << m.message
       << m.features_seq << m.features_age << m.error_norm << m.error_px_max << m.error_px_rms << int(m.points_seen)
       << int(m.points_used) << m.ticks << m.period_nominal << m.period_mean << m.period_min << m.period_max
-      << m.jitter_p99 << m.deadline_misses << m.step_time_mean << m.step_time_max;
+      << m.jitter_p99 << m.deadline_misses << m.step_time_mean << m.step_time_max << m.frames_refused
+      << m.packets_refused;
     write(e.channel,
           "log_utime,utime,controller_id,state,law,twist_status,message,features_seq,features_age,error_norm,"
           "error_px_max,error_px_rms,points_seen,points_used,ticks,period_nominal,period_mean,period_min,period_max,"
-          "jitter_p99,deadline_misses,step_time_mean,step_time_max",
+          "jitter_p99,deadline_misses,step_time_mean,step_time_max,frames_refused,packets_refused",
           r);
   }
   void config(const LogEvent& e, const controller_config_t& m) {

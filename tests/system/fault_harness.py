@@ -1,0 +1,161 @@
+"""Shared pieces of the fault-injection tests (docs/reliability.md, "Fault injection"): a system whose
+vision runs on its own URL behind esm-fault-proxy, readiness, and the figures each test reports:
+time to safe stop and distance moved, measured from the logged timestamps."""
+import math
+import re
+import sys
+import signal
+import time
+
+from system_harness import System, check
+
+# Stated margins over what was measured (docs/reliability.md): the convergence criterion of
+# default_scenario_test, and the longest a safe stop may take after a fault.
+CONVERGE_S, FINAL_PX, MAX_TZ_M = 10.0, 0.5, 0.01
+SAFE_STOP_S = 0.6
+
+
+def moving_pose(p):
+    return any(p[k] != 0.0 for k in ("vx", "vy", "vz", "wx", "wy", "wz"))
+
+
+moving_twist = moving_pose
+
+
+def angle_between(p, q):
+    """The rotation angle (rad) between two logged camera orientations (unit quaternions)."""
+    dot = abs(sum(p[k] * q[k] for k in ("qw", "qx", "qy", "qz")))
+    return 2.0 * math.acos(min(1.0, dot))
+
+
+def path(poses):
+    """Distance (m) along the logged positions, and the rotation (rad) from the first to the last."""
+    length = sum(math.dist((a["x"], a["y"], a["z"]), (b["x"], b["y"], b["z"])) for a, b in zip(poses, poses[1:]))
+    return length, angle_between(poses[0], poses[-1]) if poses else 0.0
+
+
+class FaultSystem(System):
+    """The controller, sim and logger on URL B (port + 1); with split=True vision is on URL A (port),
+    and esm-fault-proxy forwards FEATURES A -> B (with the faults asked for) and CAMERA_POSE B -> A
+    (faithfully: the only channel vision reads in render mode)."""
+
+    def __init__(self, build, port, name, split=False):
+        super().__init__(build, port + 1 if split else port, name)
+        self.url_a = f"udpm://239.255.76.67:{port}?ttl=0" if split else self.url
+        self.log_a = self.dir / "vision_side.lcmlog"
+
+    def vision(self, extra=(), name="vision"):
+        return self.start(name, ["esm-vision", "--lcm-url", self.url_a, "--quiet", *extra])
+
+    def logger_a(self):
+        return self.start("logger_a", ["lcm-logger", "--quiet", "--force", f"--lcm-url={self.url_a}", str(self.log_a)])
+
+    def proxies(self, *faults):
+        self.start("proxy_features", ["esm-fault-proxy", "--from", self.url_a, "--to", self.url, "--channels", "FEATURES",
+                                      *faults])
+        self.start("proxy_pose", ["esm-fault-proxy", "--from", self.url, "--to", self.url_a, "--channels", "CAMERA_POSE"])
+
+    def proxy_counts(self):
+        """The counts esm-fault-proxy printed at exit for FEATURES (after stop())."""
+        text = (self.dir / "proxy_features.err").read_text().splitlines()
+        line = next(l for l in reversed(text) if "received" in l)
+        return {name: int(n) for name, n in re.findall(r"([a-z]+) (\d+)", line)}
+
+    def wait_servoing(self, timeout=10.0):
+        """Waits until the controller reports servoing and the camera has moved (esm-monitor, 0.3 s a look)."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            s = self.monitor(timeout=0.3, until_converged=False)
+            if s.get("final_state") == "servoing" and float(s.get("path_length_m", 0)) > 0.001:
+                return True
+        return False
+
+    def signal(self, name, sig):
+        """Sends sig to a process; returns the wall-clock time in us (the logs' clock)."""
+        t = time.time_ns() // 1000
+        self.procs[name].send_signal(sig)
+        return t
+
+    def converges(self, timeout=15, check_tz=True):
+        summary = self.monitor(timeout=timeout)
+        check(summary.get("converged") == "yes", f"it converges within {timeout} s")
+        check(float(summary["time_to_converge_s"]) < CONVERGE_S,
+              f"in {summary['time_to_converge_s']} s (< {CONVERGE_S} s)")
+        check(float(summary["final_error_px"]) < FINAL_PX, f"final error {summary['final_error_px']} px (< {FINAL_PX} px)")
+        if check_tz:
+            check(float(summary["max_abs_tz_m"]) < MAX_TZ_M, f"max |tz| {summary['max_abs_tz_m']} m (< 1 cm)")
+        return summary
+
+
+def safe_stop(poses, fault_at, until):
+    """When the camera came to rest after a fault at fault_at (us), and stayed at rest until `until`:
+    (seconds to rest, distance m, rotation rad), from the sim's own CAMERA_POSE stamps."""
+    before = [p for p in poses if p["utime"] < fault_at]
+    after = [p for p in poses if fault_at <= p["utime"] < until]
+    check(len(before) > 0 and moving_pose(before[-1]), "the camera was moving when the fault came")
+    rest = next((i for i, p in enumerate(after) if not moving_pose(p)), None)
+    check(rest is not None, "the camera comes to rest after the fault")
+    still = after[rest:]
+    check(all(not moving_pose(p) and (p["x"], p["y"], p["z"]) == (still[0]["x"], still[0]["y"], still[0]["z"])
+              for p in still), f"and stays still for the {(until - still[0]['utime']) / 1e6:.2f} s until the recovery")
+    delay = (after[rest]["utime"] - fault_at) / 1e6
+    distance, rotation = path([before[-1]] + after[:rest + 1])
+    check(delay < SAFE_STOP_S, f"at rest {delay * 1000:.0f} ms after the fault (< {SAFE_STOP_S * 1000:.0f} ms)")
+    print(f"FIGURE time_to_safe_stop_ms {delay * 1000:.0f} distance_mm {distance * 1000:.1f} "
+          f"rotation_mrad {rotation * 1000:.1f}", flush=True)
+    return delay, distance, rotation
+
+
+def first_zero_twist(twists, fault_at, until):
+    """The controller's first zero twist after fault_at, and whether every twist after it until
+    `until` is zero: what stops the robot when the robot's own driver is the one that failed."""
+    after = [t for t in twists if fault_at <= t["utime"] < until]
+    first = next((i for i, t in enumerate(after) if not moving_twist(t)), None)
+    check(first is not None, "the controller commands zero after the fault")
+    check(all(not moving_twist(t) for t in after[first:]), "and zero until the recovery")
+    return (after[first]["utime"] - fault_at) / 1e6, after[first]
+
+
+def run_faulty_until_converged(build, port, name, faults, timeout=15):
+    """Vision behind a proxy with `faults`: starts everything, waits for convergence, stops, returns the system's
+    log, the vision side's log and the proxy's counts."""
+    s = FaultSystem(build, port, name, split=True)
+    with s:
+        s.logger()
+        s.logger_a()
+        s.sim()
+        s.proxies(*faults)
+        s.vision()
+        s.controller(law="pmj", gain=2.0)
+        summary = s.converges(timeout=timeout)
+        s.stop()
+        return summary, s.channels(), s.channels(s.log_a), s.proxy_counts(), s
+
+
+def kill_restart(s, name, restart, sig=signal.SIGKILL, hold_s=1.0):
+    """Kills (or SIGSTOPs) a process mid-run, holds the fault for hold_s, then restarts (or SIGCONTs) it.
+    Returns the fault's and the recovery's wall-clock times in us."""
+    check(s.wait_servoing(), "the system is servoing before the fault")
+    fault_at = s.signal(name, sig)
+    if sig == signal.SIGKILL:
+        s.procs[name].wait(timeout=5)
+    time.sleep(hold_s)  # the fault's duration, not a wait for something to happen
+    recovered_at = time.time_ns() // 1000
+    restart()
+    return fault_at, recovered_at
+
+
+def stderr_of(s, name):
+    path = s.dir / f"{name}.err"
+    return path.read_text() if path.exists() else ""
+
+
+def main_with_case(cases, test):
+    """main(test) for a script that runs one of several cases: --case NAME (removed before main parses)."""
+    from system_harness import main
+    i = sys.argv.index("--case")
+    case = sys.argv[i + 1]
+    del sys.argv[i:i + 2]
+    if case not in cases:
+        sys.exit(f"unknown --case {case}: one of {', '.join(cases)}")
+    main(lambda build, port: test(build, port, case))
