@@ -35,7 +35,13 @@ set(fault_tests
   fault_proxy_test drop 7870
   fault_proxy_test duplicate 7872
   fault_proxy_test reorder 7874
-  fault_proxy_test delay 7876)
+  fault_proxy_test delay 7876
+  fault_process_test kill_vision 7878
+  fault_process_test kill_controller 7879
+  fault_process_test kill_sim 7880
+  fault_process_test stop_vision 7881
+  fault_process_test stop_controller 7882
+  fault_process_test stop_sim 7883)
 while(fault_tests)
   list(POP_FRONT fault_tests name case port)
   add_test(NAME system.${name}.${case}
