@@ -41,7 +41,9 @@ set(fault_tests
   fault_process_test kill_sim 7880
   fault_process_test stop_vision 7881
   fault_process_test stop_controller 7882
-  fault_process_test stop_sim 7883)
+  fault_process_test stop_sim 7883
+  fault_flood_test flood 7884
+  fault_two_systems_test two_systems 7886)
 while(fault_tests)
   list(POP_FRONT fault_tests name case port)
   add_test(NAME system.${name}.${case}
