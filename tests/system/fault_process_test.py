@@ -38,13 +38,14 @@ def test(build, port, case):
         log = s.channels()
         twists = log["TWIST"]
         if name == "sim":
-            delay, first = first_zero_twist(twists, fault_at, recovered_at)
-            # No pose, no image: the features stop with the last image rendered before the fault.
-            last = max(f["log_utime"] for f in log["FEATURES"] if f["log_utime"] < first["utime"])
-            after_last = (first["utime"] - last) / 1e6
-            check(after_last <= STALE_S + 2 * TICK_S, f"the controller commanded zero {after_last * 1000:.0f} ms after "
-                                                      f"the last features (<= {STALE_S * 1000:.0f} ms + 2 ticks)")
-            print(f"FIGURE time_to_safe_stop_ms {delay * 1000:.0f} (zero twist) distance_mm 0.0 rotation_mrad 0.0")
+            # No pose, no image: the features end with the last image vision rendered before the fault
+            # (it may arrive well after the fault on a loaded machine, and be stepped once more).
+            last = max(f["log_utime"] for f in log["FEATURES"] if f["log_utime"] < recovered_at)
+            delay, first = first_zero_twist(twists, last, recovered_at)
+            check(delay <= STALE_S + 2 * TICK_S, f"the controller commanded zero {delay * 1000:.0f} ms after the last "
+                                                 f"features (<= {STALE_S * 1000:.0f} ms + 2 ticks)")
+            print(f"FIGURE time_to_safe_stop_ms {(first['utime'] - fault_at) / 1000:.0f} (zero twist; last features "
+                  f"{(last - fault_at) / 1000:.0f} ms after the fault) distance_mm 0.0 rotation_mrad 0.0")
         elif name == "vision":
             _, first = first_zero_twist(twists, fault_at, recovered_at)
             # The stale threshold runs from the last frame, which may still be in flight at the kill.
