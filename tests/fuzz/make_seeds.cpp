@@ -1,5 +1,6 @@
 // Writes a seed corpus for every fuzz target into DIR/<target>/: well-formed messages of each type,
-// a small LCM log written by LCM's own writer, and the project's own files (scenes, scenarios).
+// a small LCM log written by LCM's own writer, the project's own files (scenes, robot files, scenarios),
+// and the inputs that once broke a reader.
 // libFuzzer mutates from these, so it starts from inputs that reach deep into each reader.
 #include <filesystem>
 #include <fstream>
@@ -120,6 +121,12 @@ int main(int argc, char** argv) {
   fs::create_directories(out / "fuzz_scene");
   for (const auto& entry : fs::directory_iterator(source / "scene" / "scenes")) {
     fs::copy_file(entry.path(), out / "fuzz_scene" / entry.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  // Once a hang of OpenCV's YAML parser (yaml_file.hpp): every run starts from it again.
+  std::ofstream(out / "fuzz_scene" / "opencv_yaml_hang.yaml") << "%YAML:1.0\n cy: 2\ns  -f\n";
+  fs::create_directories(out / "fuzz_robot_file");
+  for (const auto& entry : fs::directory_iterator(source / "sim" / "robots")) {
+    fs::copy_file(entry.path(), out / "fuzz_robot_file" / entry.path().filename(), fs::copy_options::overwrite_existing);
   }
   fs::create_directories(out / "fuzz_config_file");
   for (const auto& entry : fs::directory_iterator(source / "tools" / "launch" / "scenarios")) {

@@ -5,7 +5,8 @@ add_library(esm_experiment
   src/ibvs_simulation.cpp
   src/toy_problem.cpp
   src/advance_retreat_study.cpp
-  src/convergence_order.cpp)
+  src/convergence_order.cpp
+  src/convergence_experiment.cpp)
 target_include_directories(esm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_experiment PUBLIC esm_controller esm_math PRIVATE esm_warnings)
 

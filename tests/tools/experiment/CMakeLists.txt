@@ -2,6 +2,11 @@ esm_add_test(test_paper_claims
   SOURCES paper_claims_test.cpp
   LIBS esm_experiment
   LABELS paper)
+# The figures the docs print, pinned (domain study included).
+esm_add_test(test_pinned_results
+  SOURCES pinned_results_test.cpp
+  LIBS esm_experiment esm_domain
+  LABELS paper)
 esm_add_test(test_experiment
   SOURCES ibvs_simulation_test.cpp
   LIBS esm_experiment

@@ -1,11 +1,11 @@
 #include <optional>
 #include <iomanip>
 #include <iostream>
-#include <numbers>
 #include <sstream>
 
 #include "commands.hpp"
 #include "esm/least_squares_laws.hpp"
+#include "esm/convergence_experiment.hpp"
 #include "esm/convergence_order.hpp"
 #include "esm/csv_writer.hpp"
 #include "io.hpp"
@@ -23,16 +23,10 @@ std::string order_text(const std::optional<double>& order) {
 }  // namespace
 
 int convergence_command(int argc, const char* const* argv) {
-  IbvsScenario scenario;
-  scenario.start << 0.02, -0.01, 0.03, 0.02, -0.03, std::numbers::pi / 4;
+  IbvsScenario scenario = convergence_scenario();
   std::vector<const Law<6>*> chosen;
   for (const Law<6>& law : laws<6>()) chosen.push_back(&law);
-  IbvsRunOptions options;
-  options.servo.gain.constant = 1.0;
-  options.servo.period = 1.0;
-  options.servo.saturation.reset();
-  options.max_iterations = 200;
-  options.tolerance = 1e-12;
+  IbvsRunOptions options = convergence_run_options();
   std::string points, csv_path;
   FlagParser flags("esm-experiment convergence",
                    "The steps each law needs to reach |Delta s| < 1e-12 with full steps (lambda = 1, dt = 1, no "
