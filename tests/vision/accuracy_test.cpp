@@ -118,11 +118,13 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
               median(corner_error_px), max_of(corner_error_px), 100 * median(depth_error), 100 * max_of(depth_error));
   std::printf("reprojection error (RMS per tag): median %.3f px, max %.3f px\n", median(reprojection_px),
               max_of(reprojection_px));
-  EXPECT_LE(median(corner_error_px), 0.25);
-  EXPECT_LE(max_of(corner_error_px), 1.0);
-  EXPECT_LE(median(depth_error), 0.01);
+  // Bounds at 2-3x what these 60 views measure (median 0.062 px, max 0.260 px, depth median 0.032 %,
+  // reprojection max 0.183 px): a bias of a tenth of a pixel fails.
+  EXPECT_LE(median(corner_error_px), 0.15);
+  EXPECT_LE(max_of(corner_error_px), 0.6);
+  EXPECT_LE(median(depth_error), 0.001);
   // The pose fits the detected corners as well as they fit the truth.
-  EXPECT_LE(max_of(reprojection_px), 0.5);
+  EXPECT_LE(max_of(reprojection_px), 0.4);
 }
 
 }  // namespace

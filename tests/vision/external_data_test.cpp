@@ -89,7 +89,7 @@ TEST(ExternalData, SyntheticImageCornersMatchTheTruePosesWithinHalfAPixel) {
               100 * max_depth);
 }
 
-TEST(ExternalData, RealPhotoCornersMatchTheReferenceWithinHalfAPixel) {
+TEST(ExternalData, RealPhotoCornersMatchTheReferenceWithinATenthOfAPixel) {
   SKIP_WITHOUT_DATA();
   CameraCalibration camera;
   camera.pinhole = {615.1674805, 615.1675415, 312.1889954, 243.4373779, 640, 480};
@@ -109,7 +109,8 @@ TEST(ExternalData, RealPhotoCornersMatchTheReferenceWithinHalfAPixel) {
       // The file is (v, u), and raw AprilTag output: pixel centres at half-integers (apriltag_detector.hpp).
       const Eigen::Vector2d reference_px(corners[k].y() - 0.5, corners[k].x() - 0.5);
       const double error_px = (c->pixel() - reference_px).norm();
-      EXPECT_LT(error_px, 0.5) << "tag " << id << " corner " << k;
+      // 0.044 px measured: ViSP runs the same detector, so only a changed convention moves this.
+      EXPECT_LT(error_px, 0.1) << "tag " << id << " corner " << k;
       max_px = std::max(max_px, error_px);
     }
   }

@@ -100,8 +100,9 @@ TEST(ImageSources, RenderedSourceRendersEachPoseInOrderAndReportsRenderFailures)
   EXPECT_EQ(first.utime, 0);
   EXPECT_EQ(second.utime, 20000);
   EXPECT_EQ((std::vector<double>{0.7, 1.3}), rendered_at);
-  EXPECT_GT(pipeline.process(first).corners[0].z, 0.6);
-  EXPECT_GT(pipeline.process(second).corners[0].z, 1.2);
+  // Depth from the tag's pose is within 0.34 % on the accuracy views; 1 % here.
+  EXPECT_NEAR(pipeline.process(first).corners[0].z, 0.7, 0.007);
+  EXPECT_NEAR(pipeline.process(second).corners[0].z, 1.3, 0.013);
   const Frame failed = *source.next();
   EXPECT_NE(failed.problem.find("camera behind the wall"), std::string::npos);
   EXPECT_FALSE(source.next());

@@ -136,10 +136,12 @@ TEST(DomainStudy, WrongIntrinsicsStillReachTheTaughtImage) {
   options.laws = {find_law<6>("pmj"), find_law<6>("jp-current")};
   options.perturbation.focal_error = 0.05;
   options.perturbation.principal_error_px = 10.0;
-  for (const LawSummary& s : summarise(run_domain_study(options))) {
-    EXPECT_EQ(s.success.rate, 1.0) << s.law->info.name;
-    EXPECT_GT(s.median_path_ratio, 1.0) << s.law->info.name;
-  }
+  // Measured median path ratios: PMJ 1.0011, jp-current 1.0028; the bounds allow about 3x the excess.
+  const std::vector<LawSummary> summary = summarise(run_domain_study(options));
+  ASSERT_EQ(summary.size(), 2u);
+  for (const LawSummary& s : summary) EXPECT_EQ(s.success.rate, 1.0) << s.law->info.name;
+  EXPECT_LT(summary[0].median_path_ratio, 1.003);
+  EXPECT_LT(summary[1].median_path_ratio, 1.008);
 }
 
 TEST(DomainStudy, PerturbationsChangeTheOutcome) {
