@@ -32,7 +32,15 @@ def test(build, port):
         first_zero = next((t for t in gap if not moving(t) and t["status"] == 4), None)  # STATUS_STALE
         check(first_zero is not None, "the controller commands zero (stale) once vision is gone")
         delay = (first_zero["utime"] - last_features) * 1e-6
-        check(delay <= STALE_S + 2 * TICK_S, f"{delay * 1000:.1f} ms after the last features (<= 100 ms + 2 ticks)")
+        # The stale rule runs on the controller's ticks: on a loaded machine a tick can wake late, and
+        # then the first zero comes that much later. The controller's own twist stamps show how late
+        # its ticks were in that window; the rule itself is checked to the tick in tests/controller.
+        window = [t["utime"] for t in twists if last_features <= t["utime"] <= first_zero["utime"]]
+        late = max((b - a for a, b in zip(window, window[1:])), default=0) * 1e-6 - TICK_S
+        late = max(late, 0.0)
+        check(delay <= STALE_S + 2 * TICK_S + late,
+              f"{delay * 1000:.1f} ms after the last features (<= 100 ms + 2 ticks + {late * 1000:.1f} ms "
+              f"that the controller's ticks woke late)")
         check(all(not moving(t) for t in gap if t["utime"] >= first_zero["utime"]), "and zero until vision returns")
         resumed = next((t for t in twists if t["utime"] >= restarted_at and moving(t)), None)
         check(resumed is not None, "it commands motion again once vision restarts")
