@@ -7,6 +7,7 @@ whole suite passes. The suite runs in stages, fastest first (unit; paper and acc
 and viewer tests); the first stage that fails names the killers and ends that mutation's run. The
 unmutated copy must pass every stage first, or nothing it says would mean anything."""
 import argparse
+import os
 import re
 import shutil
 import subprocess
@@ -49,6 +50,8 @@ def sync_sources(scratch):
 
 
 def build(scratch, jobs):
+    # As tools/esm does: ccache paths relative to the sources, so the scratch copy shares the cache.
+    os.environ.update(CCACHE_BASEDIR=str(scratch / "src"), CCACHE_NOHASHDIR="1")
     build_dir = scratch / "build"
     if not (build_dir / "build.ninja").exists():
         launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache", "-DCMAKE_C_COMPILER_LAUNCHER=ccache"] \
