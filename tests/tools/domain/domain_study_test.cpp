@@ -49,6 +49,52 @@ TEST(DomainStudy, TheSameSeedGivesTheSameCsvWhateverTheThreads) {
   EXPECT_NE(first, slurp(c));
 }
 
+int run_merge(std::vector<std::string> args) {
+  args.insert(args.begin(), "domain-merge");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  return run_domain_merge_command(static_cast<int>(argv.size()), argv.data());
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(DomainStudy, ShardsMergeIntoTheUnshardedStudyByteForByte) {
+  const std::string dir = ::testing::TempDir();
+  const std::vector<std::string> study{"--sweep", "combined", "--laws", "pmj,jp-current,bfgs", "--samples", "14",
+                                       "--seed", "3", "--noise-px", "0.3"};
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(run_command(concat(study, {"--csv", dir + "whole.csv", "--summary", dir + "whole_summary.csv"})), 0);
+  const std::string whole_table = testing::internal::GetCapturedStdout();
+  std::vector<std::string> parts;
+  for (int k = 1; k <= 3; ++k) {
+    parts.push_back(dir + "part-" + std::to_string(k) + ".csv");
+    ASSERT_EQ(run_command(concat(study, {"--shard", std::to_string(k) + "/3", "--csv", parts.back()})), 0);
+  }
+  EXPECT_NE(slurp(parts[0]), slurp(dir + "whole.csv")) << "a shard holds only its part";
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(run_merge(concat(study, {parts[2], parts[0], parts[1], "--csv", dir + "merged.csv", "--summary",
+                                     dir + "merged_summary.csv"})),
+            0);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), whole_table);
+  EXPECT_EQ(slurp(dir + "merged.csv"), slurp(dir + "whole.csv"));
+  EXPECT_EQ(slurp(dir + "merged_summary.csv"), slurp(dir + "whole_summary.csv"));
+
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_merge(concat(study, {parts[0], parts[2]})), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("is in no part"), std::string::npos);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_merge(concat(study, {parts[0], parts[1], parts[1], parts[2]})), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("is in two parts"), std::string::npos);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_merge(concat({"--sweep", "rz", "--laws", "pmj,jp-current,bfgs", "--samples", "14"}, parts)), 1);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("but the study is --sweep rz"), std::string::npos);
+  EXPECT_EQ(run_command(concat(study, {"--shard", "4/3"})), 2);
+  EXPECT_EQ(run_command(concat(study, {"--shard", "three"})), 2);
+}
+
 TEST(DomainStudy, BadFlagsAreRejectedWithAnExitCode) {
   EXPECT_EQ(run_command({"--sweep", "sideways"}), 2);
   EXPECT_EQ(run_command({"--laws", "pmj,nope"}), 2);

@@ -205,6 +205,10 @@ PinholeCamera domain_camera() { return PinholeCamera{600.0, 600.0, 319.5, 239.5,
 
 void validate(const DomainOptions& options) {
   if (options.samples <= 0) throw std::invalid_argument("--samples must be positive");
+  if (options.shard.count < 1 || options.shard.index < 1 || options.shard.index > options.shard.count) {
+    throw std::invalid_argument("--shard K/N needs 1 <= K <= N");
+  }
+  if (options.shard.count > options.samples) throw std::invalid_argument("--shard K/N: N must not exceed --samples");
   if (!(options.max_angle >= 0.0 && options.max_angle <= std::numbers::pi)) throw std::invalid_argument("--max-angle must be in [0, pi]");
   if (!(options.max_offset_ratio >= 0.0 && options.max_offset_ratio < 1.0)) throw std::invalid_argument("--max-offset must be in [0, 1)");
   if (!(options.tolerance_px > 0.0)) throw std::invalid_argument("--tol-px must be positive");
@@ -234,24 +238,31 @@ DomainStart draw_start(const DomainOptions& options, long index) {
   return fallback;
 }
 
+SampleRange shard_samples(const DomainOptions& options) {
+  const Shard& s = options.shard;
+  return {(s.index - 1) * options.samples / s.count, s.index * options.samples / s.count};
+}
+
 std::vector<DomainRecord> run_domain_study(const DomainOptions& options,
                                            const std::function<void(long, long)>& progress) {
   std::vector<const Law<6>*> laws = options.laws;
   if (laws.empty()) {
     for (const Law<6>& law : esm::laws<6>()) laws.push_back(&law);
   }
-  std::vector<DomainStart> starts(static_cast<std::size_t>(options.samples));
-  for (long i = 0; i < options.samples; ++i) starts[static_cast<std::size_t>(i)] = draw_start(options, i);
+  const SampleRange range = shard_samples(options);
+  const long per_law = range.end - range.first;
+  std::vector<DomainStart> starts(static_cast<std::size_t>(per_law));
+  for (long i = 0; i < per_law; ++i) starts[static_cast<std::size_t>(i)] = draw_start(options, range.first + i);
 
-  const long total = static_cast<long>(laws.size()) * options.samples;
+  const long total = static_cast<long>(laws.size()) * per_law;
   std::vector<DomainRecord> records(static_cast<std::size_t>(total));
   std::atomic<long> next{0}, done{0};
   auto worker = [&] {
     for (long job = next++; job < total; job = next++) {
-      const long sample = job % options.samples;
+      const long offset = job % per_law;
       records[static_cast<std::size_t>(job)] =
-          run_one(options, laws[static_cast<std::size_t>(job / options.samples)], sample,
-                  starts[static_cast<std::size_t>(sample)]);
+          run_one(options, laws[static_cast<std::size_t>(job / per_law)], range.first + offset,
+                  starts[static_cast<std::size_t>(offset)]);
       ++done;
     }
   };

@@ -17,6 +17,7 @@ void usage(std::ostream& out) {
          "  sweep        the advance/retreat study of Sec. VI (Figs. 2-5)\n"
          "  convergence  steps to 1e-12 and order of convergence of each law at lambda = 1\n"
          "  domain       Monte Carlo convergence domain of each law, with noise and calibration errors\n"
+         "  domain-merge join the CSVs of a domain study's shards (domain --shard K/N) into the whole study's\n"
          "  laws         the laws, with their equations in the paper\n";
 }
 
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     if (command == "convergence") return esm::cli::convergence_command(argc - 1, argv + 1);
     if (command == "laws") return laws_command();
     if (command == "domain") return esm::run_domain_command(argc - 1, argv + 1);
+    if (command == "domain-merge") return esm::run_domain_merge_command(argc - 1, argv + 1);
     std::cerr << "esm-experiment: error: unknown command '" << command << "'\n";
     usage(std::cerr);
       return 2;

@@ -14,4 +14,12 @@ std::string_view failure_name(RunFailure failure) {
   return "invalid_input";
 }
 
+std::optional<RunFailure> failure_from_name(std::string_view name) {
+  for (const RunFailure f : {RunFailure::none, RunFailure::behind_camera, RunFailure::left_fov, RunFailure::diverged,
+                             RunFailure::max_iterations, RunFailure::invalid_input}) {
+    if (failure_name(f) == name) return f;
+  }
+  return std::nullopt;
+}
+
 }  // namespace esm

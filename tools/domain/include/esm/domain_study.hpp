@@ -62,6 +62,14 @@ std::string describe(const Perturbation& perturbation);
 
 PinholeCamera domain_camera();  // 640 x 480, f = 600 px
 
+// One of `count` disjoint parts of a study: samples [(index - 1) S / count, index S / count) of the
+// S samples. Each sample depends only on (seed, sweep, sample), so N machines can run the N parts
+// and `esm-experiment domain-merge` joins their CSVs into the whole study's, byte for byte.
+struct Shard {
+  long index = 1;  // 1..count
+  long count = 1;
+};
+
 struct DomainOptions {
   Sweep sweep = Sweep::rz;
   long samples = 1000;
@@ -74,7 +82,15 @@ struct DomainOptions {
   int max_iterations = 1500;
   ServoConfig servo = experiment_servo();  // the law is replaced by each of `laws`
   int threads = 0;                  // 0 means one per core
+  Shard shard;
 };
+
+// The samples [first, end) that options.shard runs.
+struct SampleRange {
+  long first = 0;
+  long end = 0;
+};
+SampleRange shard_samples(const DomainOptions& options);
 
 // Throws std::invalid_argument naming what is wrong when the options are not usable.
 void validate(const DomainOptions& options);
@@ -101,7 +117,7 @@ struct DomainRecord {
   double max_abs_tz = 0.0;
 };
 
-// Every law on every sample, on options.threads threads. progress(done, total) is called from the
+// Every law on every sample of the shard, on options.threads threads. progress(done, total) is called from the
 // calling thread five times a second; records come out ordered by law, then sample.
 std::vector<DomainRecord> run_domain_study(const DomainOptions& options,
                                            const std::function<void(long, long)>& progress = {});

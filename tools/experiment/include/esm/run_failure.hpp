@@ -1,6 +1,7 @@
 #pragma once
 // Why a simulated run stopped before reaching its tolerance.
 
+#include <optional>
 #include <string_view>
 
 namespace esm {
@@ -17,5 +18,8 @@ enum class RunFailure {
 // The names of the CLI's JSON summaries: "", "behind_camera", "left_fov", "diverged",
 // "max_iterations", "invalid_input".
 std::string_view failure_name(RunFailure failure);
+
+// The failure that failure_name names; nullopt for any other text.
+std::optional<RunFailure> failure_from_name(std::string_view name);
 
 }  // namespace esm
