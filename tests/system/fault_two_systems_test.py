@@ -13,7 +13,9 @@ STATUS_TWO_SENDERS = 12  # twist_t
 STATE_FAULT = 4          # controller_status_t
 SECOND_START = "-0.1,0.05,-1.2,0,0,-1.0"
 OVERLAP_S = 2.5          # how long both systems run (the second needs about 0.8 s to publish its first frame)
-DETECT_S = 0.3           # from the second sender's first frame: two of its frames (30 Hz, slower under load) + a tick
+# From the frame that is the second evidence of two senders: its delivery to the controller and a
+# tick (the logger hears a frame up to 21 ms before the controller does on a loaded machine).
+DETECT_S = 0.05
 
 
 def split_poses(poses, split_at):
@@ -26,6 +28,20 @@ def split_poses(poses, split_at):
         elif not second or 0 < p["seq"] - second[-1]["seq"] <= 50:
             second.append(p)
     return first, second
+
+
+def evidence_of_two_senders(frames):
+    """The arrival times of the frames NewFrameFilter counts as evidence of a second sender, by its rule:
+    against the newest frame so far, the same seq with another utime, or a lower seq with a later utime."""
+    found, newest = [], None
+    for log_utime, seq, utime in frames:
+        if newest and (seq, utime) == newest:
+            continue
+        if newest and (seq == newest[0] or (seq < newest[0] and utime > newest[1])):
+            found.append(log_utime)
+        if newest is None or (utime > newest[1] and seq != newest[0]):
+            newest = (seq, utime)
+    return found
 
 
 def test(build, port, case):
@@ -47,10 +63,12 @@ def test(build, port, case):
         s.stop()
         log = s.channels()
 
-        # The second sender's first frame: the first FEATURES seq that goes back while time goes on.
+        # Evidence of a second sender (NewFrameFilter): a FEATURES seq that goes back while its time goes on.
+        # The first is the second sender's first frame (alone, it could be a restart); the second decides.
         frames = sorted({(r["log_utime"], r["seq"], r["utime"]) for r in log["FEATURES"] if r["log_utime"] >= second_at})
-        evidence = next(f for f, g in zip(frames, frames[1:]) if g[1] < f[1] and g[2] > f[2])
-        seen_at = evidence[0]
+        evidence = evidence_of_two_senders(frames)
+        check(len(evidence) >= 2, f"the log shows two senders ({len(evidence)} regressions of seq)")
+        seen_at, decided_at = evidence[0], evidence[1]
         twists = log["TWIST"]
         ids = sorted({t["controller_id"] for t in twists})
         check(len(ids) == 2, f"two controllers published ({ids})")
@@ -58,19 +76,21 @@ def test(build, port, case):
             mine = [t for t in twists if t["controller_id"] == cid and seen_at <= t["utime"] < gone_at]
             first = next((t for t in mine if t["status"] == STATUS_TWO_SENDERS), None)
             check(first is not None, f"controller {cid:.0f} detects two senders")
-            delay = (first["utime"] - seen_at) / 1e6
-            check(delay < DETECT_S, f"... {delay * 1000:.0f} ms after the second sender's first frame (< {DETECT_S * 1000:.0f} ms)")
+            delay = (first["utime"] - decided_at) / 1e6
+            check(delay < DETECT_S, f"... {delay * 1000:.0f} ms after the frame that shows it (< {DETECT_S * 1000:.0f} ms), "
+                                    f"{(first['utime'] - seen_at) / 1000:.0f} ms after the second sender's first frame")
             later = [t for t in mine if t["utime"] >= first["utime"]]
             check(all(t["status"] == STATUS_TWO_SENDERS and not moving_pose(t) for t in later),
                   f"... and commands zero, STATUS_TWO_SENDERS, in all {len(later)} twists while both systems run")
             status = [st for st in log["CONTROLLER_STATUS"] if st["controller_id"] == cid and first["utime"] < st["utime"] < gone_at]
             check(status and all(st["state"] == STATE_FAULT and "two senders" in st["message"] for st in status),
                   f"... and reports FAULT: '{status[-1]['message'] if status else ''}'")
-            print(f"FIGURE two_systems controller {cid:.0f} detected after {delay * 1000:.0f} ms")
+            print(f"FIGURE two_systems controller {cid:.0f} detected {(first['utime'] - seen_at) / 1000:.0f} ms after the "
+                  f"second sender's first frame")
         first_poses, second_poses = split_poses(log["CAMERA_POSE"], second_at)
         check(len(second_poses) > 100, f"the second sim's poses are told apart ({len(second_poses)})")
         # The first camera was servoing: it stops as after any fault, from the second sender's first frame.
-        safe_stop(first_poses, seen_at, gone_at, trigger_s=DETECT_S)
+        safe_stop(first_poses, seen_at, gone_at, trigger_s=(decided_at - seen_at) / 1e6 + DETECT_S)
         overlap = [p for p in second_poses if p["utime"] < gone_at]
         moved, turned = path(overlap)
         rest = next((p for p in overlap if not moving_pose(p) and p["utime"] > seen_at), None)
