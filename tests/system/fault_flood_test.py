@@ -7,7 +7,7 @@ from system_harness import check
 
 COPIES = 10
 MAX_MISSED = 0.05         # of the ticks; a normal run on this 2-core machine missed up to 25 of ~450
-MAX_PERIOD_ERROR = 0.01   # of the nominal period, over the run
+MAX_PERIOD_ERROR = 0.05   # of the nominal period, over the run: each deadline miss stretches it by a period
 
 
 def test(build, port, case=None):

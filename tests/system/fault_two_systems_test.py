@@ -80,8 +80,10 @@ def test(build, port, case):
             check(delay < DETECT_S, f"... {delay * 1000:.0f} ms after the frame that shows it (< {DETECT_S * 1000:.0f} ms), "
                                     f"{(first['utime'] - seen_at) / 1000:.0f} ms after the second sender's first frame")
             later = [t for t in mine if t["utime"] >= first["utime"]]
-            check(all(t["status"] == STATUS_TWO_SENDERS and not moving_pose(t) for t in later),
-                  f"... and commands zero, STATUS_TWO_SENDERS, in all {len(later)} twists while both systems run")
+            odd = [t for t in later if t["status"] != STATUS_TWO_SENDERS or moving_pose(t)]
+            check(not odd, f"... and commands zero, STATUS_TWO_SENDERS, in all {len(later)} twists while both systems run"
+                  + (f" ({len(odd)} not: the first with status {odd[0]['status']:.0f}, "
+                     f"{(odd[0]['utime'] - first['utime']) / 1000:.0f} ms after the first)" if odd else ""))
             status = [st for st in log["CONTROLLER_STATUS"] if st["controller_id"] == cid and first["utime"] < st["utime"] < gone_at]
             check(status and all(st["state"] == STATE_FAULT and "two senders" in st["message"] for st in status),
                   f"... and reports FAULT: '{status[-1]['message'] if status else ''}'")

@@ -76,6 +76,35 @@ TEST(NewFrameFilter, TwoSendersForOneCameraAreDetectedAndNeitherIsFollowed) {
   EXPECT_EQ(filter.check(0, seq++, utime += 33'333, now), Verdict::accepted);
 }
 
+// The second vision renders later than the first: each of its frames is older than the newest, so
+// it would never be stepped, but it makes the first's frames mix with a second camera's view all the
+// same (both render whichever sim's pose came last). Its frames are newer than an earlier frame of
+// the first, with a lower seq: evidence.
+TEST(NewFrameFilter, ASecondSenderWhoseFramesAllLagTheFirstIsDetectedToo) {
+  NewFrameFilter filter;
+  std::int64_t now = kNow;
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(filter.check(0, 300 + i, 1'000'000 + i * 33'333, now += kFrame), Verdict::accepted);
+  bool detected = false;
+  for (int i = 10; i < 20; ++i) {
+    filter.check(0, 300 + i, 1'000'000 + i * 33'333, now += kFrame / 2);
+    const Verdict lagging = filter.check(0, i - 10, 1'000'000 + i * 33'333 - 20'000, now += kFrame / 2);
+    EXPECT_NE(lagging, Verdict::accepted) << "older than the newest";
+    detected = detected || filter.second_sender(now);
+  }
+  EXPECT_TRUE(detected);
+  EXPECT_TRUE(filter.second_sender(now));
+}
+
+TEST(NewFrameFilter, ASenderThatRestartsIsNotASecondSender) {
+  NewFrameFilter filter;
+  std::int64_t now = kNow, utime = 1'000'000;
+  for (int i = 0; i < 30; ++i) filter.check(0, 500 + i, utime += 33'333, now += kFrame);
+  for (int i = 0; i < 90; ++i) {
+    EXPECT_EQ(filter.check(0, i, utime += 33'333, now += kFrame), Verdict::accepted) << "seq " << i << " after the restart";
+  }
+  EXPECT_EQ(filter.second_sender_frames(), 0);
+}
+
 TEST(NewFrameFilter, TheSameSeqWithAnotherExposureTimeIsASecondSender) {
   NewFrameFilter filter;
   std::int64_t now = kNow;

@@ -47,17 +47,22 @@ struct FeatureFrame {
 // later utimes, and is accepted.
 //
 // Two senders for one camera (two systems started on one URL by mistake: two visions, both camera 0)
-// interleave two seq counters. One sender never sends the same seq with another utime, and sends a
-// lower seq with a later utime only when it restarts, so each of these is evidence of a second sender.
-// A restart gives one; a second evidence within kSecondSenderWindow means two senders. Then every
-// frame of the camera is refused (second_sender) until a whole window passes without evidence: the
-// frames are a mix of two cameras' views, and following either would be a guess. The controller then
-// commands zero and says why (twist_t STATUS_TWO_SENDERS). Reordered, duplicated, dropped and delayed
-// frames of one sender are never evidence (older, repeated, or a forward jump in seq).
+// interleave two seq counters. One sender's frames are co-monotonic: a higher seq always has a later
+// utime, and one seq has one utime, however its frames are dropped, duplicated, reordered or delayed.
+// A frame that contradicts one of the last kSecondSenderHistory frames heard (the same seq with
+// another utime, or seq and utime going strictly opposite ways) is evidence of a second sender. A
+// sender that restarts from seq 0 gives one, after which the frames before it are forgotten; a second
+// evidence within kSecondSenderWindow means two senders. Then every frame of the camera is refused
+// (second_sender) until a whole window passes without evidence: the frames are a mix of two cameras'
+// views, and following either would be a guess. The controller then commands zero and says why
+// (twist_t STATUS_TWO_SENDERS). Comparing with a history, not only the newest frame, also catches a
+// second sender whose frames all lag the first's (each is older than the newest, but newer than an
+// earlier frame with a higher seq).
 class NewFrameFilter {
  public:
   enum class Verdict : std::uint8_t { accepted, repeated, older, other_camera, second_sender };
   static constexpr std::int64_t kSecondSenderWindow = 1'000'000'000;  // ns
+  static constexpr int kSecondSenderHistory = 16;                      // frames: about 0.5 s at 30 Hz
 
   // camera_id: the one camera followed; frames of any other are refused.
   explicit NewFrameFilter(int camera_id = 0) : camera_id_(camera_id) {}
@@ -75,6 +80,13 @@ class NewFrameFilter {
   bool any_ = false;
   std::int64_t seq_ = 0, utime_ = 0;  // the newest frame heard from any sender
   std::int64_t refused_ = 0;
+  struct Heard {
+    std::int64_t seq, utime;
+  };
+  bool contradicts_history(std::int64_t seq, std::int64_t utime) const;
+  void remember(std::int64_t seq, std::int64_t utime);
+  std::array<Heard, kSecondSenderHistory> history_{};
+  int history_size_ = 0, history_next_ = 0;
   bool any_evidence_ = false;
   std::int64_t evidence_ns_ = 0, conflict_until_ns_ = 0;
   std::int64_t second_sender_frames_ = 0;
