@@ -30,15 +30,23 @@ def split_poses(poses, split_at):
     return first, second
 
 
+HISTORY, WINDOW_US = 16, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
+
+
 def evidence_of_two_senders(frames):
     """The arrival times of the frames NewFrameFilter counts as evidence of a second sender, by its rule:
-    against the newest frame so far, the same seq with another utime, or a lower seq with a later utime."""
-    found, newest = [], None
+    a frame that contradicts one of the last HISTORY frames heard (the same seq with another utime, or
+    seq and utime strictly opposite ways); a first evidence, not within WINDOW_US of another, forgets
+    the history (perhaps a restart)."""
+    found, history, newest = [], [], None
     for log_utime, seq, utime in frames:
-        if newest and (seq, utime) == newest:
+        if newest == (seq, utime):
             continue
-        if newest and (seq == newest[0] or (seq < newest[0] and utime > newest[1])):
+        if any((s == seq and u != utime) or (seq > s and utime < u) or (seq < s and utime > u) for s, u in history):
+            if not (found and log_utime - found[-1] < WINDOW_US):
+                history = []
             found.append(log_utime)
+        history = (history + [(seq, utime)])[-HISTORY:]
         if newest is None or (utime > newest[1] and seq != newest[0]):
             newest = (seq, utime)
     return found
