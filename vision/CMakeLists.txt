@@ -16,6 +16,6 @@ add_library(esm_vision
 target_include_directories(esm_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_vision
   PUBLIC esm_math esm_scene opencv_core
-  PRIVATE esm_scene_tag_family apriltag::apriltag opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio esm_warnings)
+  PRIVATE esm_common esm_scene_tag_family apriltag::apriltag opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio esm_warnings)
 add_subdirectory(calibration)
 add_subdirectory(process)

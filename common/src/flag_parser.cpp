@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "esm/process_clock.hpp"
 #include "esm/text_file.hpp"
 
 namespace esm {
@@ -194,6 +195,8 @@ std::optional<int> FlagParser::parse(int argc, const char* const* argv) {
       }
     }
     if (positional_) *positional_->target = std::move(positionals);
+    // Every binary parses its flags first: a bad clock offset stops it here, not at its first stamp.
+    clock_offset_us();
   } catch (const CLI::ExtrasError&) {
     const std::string first = app->remaining().empty() ? std::string() : app->remaining().front();
     std::cerr << program_ << ": "

@@ -2,8 +2,9 @@
 
 #include <opencv2/videoio.hpp>
 
-#include <chrono>
 #include <filesystem>
+
+#include "esm/process_clock.hpp"
 
 namespace esm {
 
@@ -49,9 +50,7 @@ std::optional<Frame> VideoCaptureSource::next() {
   const std::string name = name_ + " #" + std::to_string(frame_index_);
   cv::Mat image;
   const bool ok = capture_->read(image) && !image.empty();
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  const std::int64_t utime = live_ ? std::chrono::duration_cast<std::chrono::microseconds>(now).count()
-                                   : static_cast<std::int64_t>(capture_->get(cv::CAP_PROP_POS_MSEC) * 1000.0);
+  const std::int64_t utime = live_ ? realtime_us() : static_cast<std::int64_t>(capture_->get(cv::CAP_PROP_POS_MSEC) * 1000.0);
   if (!ok) {
     // A video file's end is its last failed read; a camera may recover from a few.
     if (!live_ || ++failures_ >= max_failures_) {

@@ -1,14 +1,31 @@
 #pragma once
 // The two clocks of the processes. Message utimes are wall-clock microseconds (CLOCK_REALTIME, LCM's
-// convention, comparable across hosts with synchronised clocks); loops, deadlines and watchdogs run on
-// CLOCK_MONOTONIC, which never jumps.
+// convention); loops, deadlines, watchdogs and every age run on CLOCK_MONOTONIC, which never jumps.
+// Hosts' wall clocks differ, so no rule compares a sender's utime with the receiver's clock: ages are
+// measured on the receiver's monotonic clock, and a sender's utime is compared only with that
+// sender's earlier utimes.
 
 #include <cstdint>
+#include <string_view>
 
 namespace esm {
 
+// The utime every message stamp uses: CLOCK_REALTIME plus clock_offset_us().
 std::int64_t realtime_us();
 std::int64_t monotonic_ns();
+
+// The environment variable that shifts every utime this process stamps, in microseconds (a test
+// stands in for a host whose clock is off with it); the monotonic clock is never shifted.
+inline constexpr std::string_view kClockOffsetVariable = "ESM_CLOCK_OFFSET_US";
+// The largest offset accepted: a day. A larger one is a typo, not a clock.
+inline constexpr std::int64_t kMaxClockOffsetUs = 86'400'000'000;
+
+// The variable's value: nullptr or "" -> 0; otherwise a decimal integer (an optional sign) within
+// +-kMaxClockOffsetUs, else std::invalid_argument naming the variable and the value.
+std::int64_t parse_clock_offset_us(const char* text);
+// The process's offset, read from the environment once, at the first call (FlagParser::parse makes
+// that call, so a bad value stops every binary at start with exit 2). Throws like parse_clock_offset_us.
+std::int64_t clock_offset_us();
 
 // Sleeps until the absolute CLOCK_MONOTONIC time deadline_ns (clock_nanosleep with TIMER_ABSTIME),
 // so a late tick does not push the following ones later.
