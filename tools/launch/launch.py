@@ -7,6 +7,12 @@ The simulator starts disarmed (docs/drivers.md); launch arms it once valid FEATU
 (esm-driver-command arm --wait-features), or at once with --arm-at-start. --robot ur5e runs the
 simulated arm instead of the free camera.
 
+--only PART (repeatable: vision, controller, sim, logger; default all) starts part of the system, for a
+cell whose camera, controller and robot are on different hosts: each host runs its own part with the
+same --lcm-url, whose ttl must then be 1 (docs/system.md, "Multi-host"). The sim part includes the
+arming tool, the controller part the monitor (it follows this host's controller); a host without
+the controller runs until --timeout, Ctrl-C or the exit of one of its own processes.
+
 Scenario files (scenarios/*.conf) hold 'name: value' lines whose names are launch's own flags (scene,
 start, desired, law, gain, timeout, desired-file, ...); flags given on the command line override them. teach.py and replay.py reuse the process handling below.
 """
@@ -23,6 +29,10 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools" / "py"))
 from esmpy.lcm_url import default_url, with_receive_buffer  # noqa: E402
 from esmpy.processes import ProcessGroup  # noqa: E402
+
+
+# The parts of the system, each runnable on its own host (--only).
+PARTS = ("vision", "controller", "sim", "logger")
 
 
 def read_scenario(name):
@@ -90,6 +100,8 @@ def parse_args(argv):
                    help="build folder holding bin/esm-* (default ESM_BUILD_DIR or build/)")
     p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
     p.add_argument("--scene", default="scene/scenes/default.yaml", help="scene file (relative to the repository)")
+    p.add_argument("--only", action="append", choices=PARTS, metavar="PART",
+                   help=f"start only this part ({', '.join(PARTS)}; repeatable; default all): one host's share")
     argv = negatives_as_values(argv)
     # The scenario file holds defaults for launch's own flags, under the same names; flags override it.
     path, scenario = read_scenario(p.parse_known_args(argv)[0].scenario)
@@ -110,6 +122,7 @@ def parse_args(argv):
     args.desired = args.desired or "0,0,-1,0,0,0"
     args.gain = 0.5 if args.gain is None else args.gain
     args.timeout = 60.0 if args.timeout is None else args.timeout
+    args.only = [part for part in PARTS if part in (args.only or PARTS)]
     scene = Path(args.scene)
     args.scene = str(scene if scene.is_absolute() else ROOT / scene)
     return args
@@ -141,7 +154,47 @@ class Run:
     def run(self):
         a = self.args
         url = a.lcm_url
-        self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={with_receive_buffer(url)}", str(self.log)])
+        parts = a.only
+        missing = [part for part in PARTS if part not in parts]
+        if missing:
+            print(f"launch: starting {', '.join(parts)} only; not starting {', '.join(missing)} "
+                  f"(expected on other hosts, on {url})", file=sys.stderr)
+            if "ttl=0" in url or "ttl=" not in url:
+                print("launch: warning: this URL's ttl is 0, so nothing leaves this host; other hosts need "
+                      "?ttl=1 (docs/system.md, Multi-host)", file=sys.stderr)
+        try:
+            if "logger" in parts:
+                self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={with_receive_buffer(url)}", str(self.log)])
+            if "sim" in parts:
+                self.start_sim(url)
+            if "vision" in parts:
+                vision = [str(self.bin / "esm-vision"), "--lcm-url", url, "--scene", a.scene]
+                if a.publish_images:
+                    vision.append("--publish-images")
+                if a.camera_rate:
+                    vision += ["--rate", str(a.camera_rate)]
+                self.start("vision", vision)
+            if "controller" in parts:
+                summary, code = self.run_controller(url)
+            else:
+                summary, code = "", self.wait_for_own_processes()
+            # The arming tool's work is done once it exits 0.
+            crashed = [n for n in self.processes.exited("monitor")
+                       if not (n == "arming" and self.processes.procs[n].returncode == 0)]
+        finally:
+            self.stop()
+        print(summary, end="")
+        if "logger" in parts:
+            print(f"log: {self.log}")
+        if a.summary:
+            Path(a.summary).write_text(summary + (f"log: {self.log}\n" if "logger" in parts else ""))
+        if crashed:
+            print(f"launch: stopped early: {', '.join(crashed)}", file=sys.stderr)
+            return 1
+        return code
+
+    def start_sim(self, url):
+        a = self.args
         sim = [str(self.bin / "esm-sim"), "--lcm-url", url, "--scene", a.scene, "--start", a.start]
         if a.robot:
             sim += ["--robot", a.robot]
@@ -153,12 +206,10 @@ class Run:
         if not a.arm_at_start:
             self.start("arming", [str(self.bin / "esm-driver-command"), "arm", "--lcm-url", url, "--sender", "launch",
                                   "--wait-features", str(a.arm_min_points), "--timeout", str(a.timeout)])
-        vision = [str(self.bin / "esm-vision"), "--lcm-url", url, "--scene", a.scene]
-        if a.publish_images:
-            vision.append("--publish-images")
-        if a.camera_rate:
-            vision += ["--rate", str(a.camera_rate)]
-        self.start("vision", vision)
+
+    def run_controller(self, url):
+        """Starts the controller and its monitor; returns the monitor's summary and exit code once it ends."""
+        a = self.args
         # One id for the controller and the monitor, so that the monitor follows this run's controller only.
         controller_id = str(time.time_ns() // 1000)
         controller = [str(self.bin / "esm-controller"), "--lcm-url", url, "--scene", a.scene, "--law", a.law,
@@ -176,27 +227,28 @@ class Run:
         if a.until_converged:
             monitor.append("--until-converged")
         mon = self.start("monitor", monitor)
-        summary = ""
         try:
             summary, _ = mon.communicate()
-            code = mon.returncode
+            return summary, mon.returncode
         except KeyboardInterrupt:
             mon.send_signal(signal.SIGINT)
             summary, _ = mon.communicate()
-            code = 130
-        finally:
-            # The arming tool's work is done once it exits 0.
-            crashed = [n for n in self.processes.exited("monitor")
-                       if not (n == "arming" and self.processes.procs[n].returncode == 0)]
-            self.stop()
-        print(summary, end="")
-        print(f"log: {self.log}")
-        if a.summary:
-            Path(a.summary).write_text(summary + f"log: {self.log}\n")
-        if crashed:
-            print(f"launch: stopped early: {', '.join(crashed)}", file=sys.stderr)
-            return 1
-        return code
+            return summary, 130
+
+    def wait_for_own_processes(self):
+        """Without the controller here, nothing local tells convergence: runs until the timeout, Ctrl-C,
+        or the exit of one of this host's processes (the arming tool's exit 0 is its work done)."""
+        end = time.monotonic() + self.args.timeout
+        try:
+            while time.monotonic() < end:
+                ended = [n for n in self.processes.exited()
+                         if not (n == "arming" and self.processes.procs[n].returncode == 0)]
+                if ended:
+                    return 1
+                time.sleep(0.1)
+        except KeyboardInterrupt:
+            return 130
+        return 0
 
 
 def main(argv):
