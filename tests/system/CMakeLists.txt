@@ -28,3 +28,10 @@ while(system_tests)
   set_tests_properties(system.${name} PROPERTIES LABELS system TIMEOUT 90 PROCESSORS 2
     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endwhile()
+
+# Across hosts: four network namespaces on a virtual LAN (needs root and iproute2; skipped otherwise).
+# Nine runs of the system one after the other: about two minutes.
+add_test(NAME system.multihost_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.py --build ${CMAKE_BINARY_DIR} --port 7850)
+set_tests_properties(system.multihost_test PROPERTIES LABELS "system;netns" TIMEOUT 300 PROCESSORS 2
+  SKIP_RETURN_CODE 77 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

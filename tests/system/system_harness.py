@@ -39,10 +39,15 @@ class System:
         self.processes = ProcessGroup()
         self.procs = self.processes.procs
 
+    def command(self, name, cmd):
+        """The command line that runs process `name`: cmd itself here; a test that runs processes
+        elsewhere (in a network namespace, say) wraps it."""
+        return cmd
+
     def start(self, name, args):
         exe = args[0] if args[0].startswith("lcm-") else str(self.tools / args[0])
         err = open(self.dir / f"{name}.err", "a")
-        return self.processes.start(name, [exe] + args[1:], stderr=err)
+        return self.processes.start(name, self.command(name, [exe] + args[1:]), stderr=err)
 
     def logger(self, log=None):
         url = with_receive_buffer(self.url)
@@ -76,7 +81,7 @@ class System:
                 "--timeout", str(timeout), *extra]
         if until_converged:
             args.append("--until-converged")
-        out = subprocess.run(args, capture_output=True, text=True, timeout=timeout + 10).stdout
+        out = subprocess.run(self.command("monitor", args), capture_output=True, text=True, timeout=timeout + 10).stdout
         summary = {}
         for line in out.splitlines():
             key, _, value = line.partition(":")

@@ -1,0 +1,284 @@
+"""The system across hosts, on a virtual LAN: vision, the controller, the simulator and a logger each in
+a network namespace of its own (four "hosts", veth-linked to a bridge in a fifth), on addresses of
+their own. Skipped (exit 77) where namespaces cannot be made (not root, no `ip`).
+
+- ttl=1: the default scenario converges (default_scenario_test's criterion), and the log recorded on
+  the fourth host verifies with 0 mismatches.
+- ttl=0 (the default URL's): nothing crosses: each host hears only itself, and the controller commands
+  zero, reporting that no features arrived.
+- An offset of +2 s or -2 s on the clock of the vision, the controller or the simulator host
+  (ESM_CLOCK_OFFSET_US; in simulation the simulator stamps the exposure, CAMERA_POSE's utime, that
+  FEATURES carry) changes nothing: the run converges, and no stale command is accepted: vision
+  killed, the controller commands zero within its stale threshold and stays at zero while old
+  FEATURES are replayed; the controller killed, the driver's watchdog trips and every replayed old
+  TWIST is refused.
+- Latency image -> twist (timing_report.py) on the LAN beside the same run on one host, printed.
+
+Every time compared is the logger's receive time (log_utime), one clock, whatever the offsets."""
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from system_harness import DEFAULT_START, Failure, System, check
+
+SKIP = 77  # SKIP_RETURN_CODE in CMakeLists.txt
+ROOT = Path(__file__).resolve().parents[2]
+HOSTS = ("vision", "controller", "sim", "logger")
+# Which host runs each process of a run; the replay player and the monitor sit beside the logger.
+HOST_OF = {"vision": "vision", "controller": "controller", "sim": "sim", "logger": "logger", "watch": "logger",
+           "monitor": "logger", "player": "logger"}
+STALE_S = 0.1    # the controller's default stale threshold: 3 camera periods at 30 Hz
+TICK_S = 0.01    # the controller's default 100 Hz loop
+WATCHDOG_S = 0.1  # esm-sim's default watchdog
+SLACK_S = 0.03   # LCM over the veth LAN and the logger's own wake-up; 12 ms was the worst seen
+OFFSET_US = 2_000_000
+STATUS_NO_FEATURES, STATUS_STALE = 3, 4
+STATE_WAITING = 0
+MOVING = ("vx", "vy", "vz", "wx", "wy", "wz")
+
+
+def ip(*args):
+    return subprocess.run(["ip", *args], capture_output=True, text=True, timeout=10)
+
+
+class VirtualLan:
+    """Namespaces esm<port>-<host>, each with lo up and eth0 at 10.<a>.<b>.N/24 (a.b from the port),
+    veth-linked to a bridge (multicast snooping off) in esm<port>-lan, and the multicast route
+    224.0.0.0/4 on eth0, without which LCM refuses to start."""
+
+    def __init__(self, port):
+        self.prefix = f"esm{port}"
+        self.subnet = f"10.{port // 100 % 256}.{port % 100}"
+        self.lan = f"{self.prefix}-lan"
+
+    def ns(self, host):
+        return f"{self.prefix}-{host}"
+
+    def delete(self):
+        for name in [self.ns(h) for h in HOSTS] + [self.lan]:
+            if Path("/run/netns", name).exists():
+                ip("netns", "delete", name)
+
+    def create(self):
+        """None when made, else why not."""
+        self.delete()  # leftovers of a run that was killed
+        steps = [("netns", "add", self.lan), ("-n", self.lan, "link", "set", "lo", "up"),
+                 ("-n", self.lan, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0"),
+                 ("-n", self.lan, "link", "set", "br0", "up")]
+        for number, host in enumerate(HOSTS, 1):
+            ns, port = self.ns(host), f"p-{host}"
+            steps += [("netns", "add", ns), ("-n", self.lan, "link", "add", port, "type", "veth", "peer", "name", "eth0",
+                                             "netns", ns),
+                      ("-n", self.lan, "link", "set", port, "master", "br0", "up"), ("-n", ns, "link", "set", "lo", "up"),
+                      ("-n", ns, "addr", "add", f"{self.subnet}.{number}/24", "dev", "eth0"),
+                      ("-n", ns, "link", "set", "eth0", "up"),
+                      ("-n", ns, "route", "add", "224.0.0.0/4", "dev", "eth0")]
+        for step in steps:
+            out = ip(*step)
+            if out.returncode != 0:
+                return f"'ip {' '.join(step)}' failed: {out.stderr.strip()}"
+        return None
+
+
+class HostSystem(System):
+    """The harness's System with each process run on its host: `ip netns exec NS`, and the host's
+    clock offset (ESM_CLOCK_OFFSET_US) in its environment."""
+
+    def __init__(self, build, port, name, lan, ttl, offsets=None, one_host=None):
+        super().__init__(build, port, name)
+        self.url = f"udpm://239.255.76.67:{port}?ttl={ttl}"
+        self.lan, self.offsets, self.one_host = lan, offsets or {}, one_host
+
+    def host(self, name):
+        return self.one_host or HOST_OF.get(name, name.removeprefix("logger-"))
+
+    def command(self, name, cmd):
+        host = self.host(name)
+        offset = self.offsets.get(host)
+        env = ["env", f"ESM_CLOCK_OFFSET_US={offset:+d}"] if offset else []
+        return ["ip", "netns", "exec", self.lan.ns(host), *env, *cmd]
+
+    def logger_as(self, name, log):
+        return self.start(name, ["lcm-logger", "--quiet", "--force", f"--lcm-url={self.url}", str(log)])
+
+    def replay(self, log, channel):
+        """Plays `channel` of `log` again, 20 times as fast, from the logger's host; returns when it
+        ended (us, the wall clock of the logs)."""
+        player = self.start("player", ["lcm-logplayer", "-s", "20", "-e", f"^{channel}$", "-l", self.url, str(log)])
+        player.wait(timeout=30)
+        return time.time_ns() // 1000
+
+    def csv(self, log, out):
+        subprocess.run([str(self.tools / "esm-log2csv"), "--log", str(log), "--out", str(out)], check=True,
+                       capture_output=True, timeout=60)
+        return out
+
+
+def moving(t):
+    return any(t[k] != 0.0 for k in MOVING)
+
+
+def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
+    """The default scenario, then the stale-command checks; returns the verified log's CSV folder."""
+    label = ", ".join(f"{h} clock {o / 1e6:+.0f} s" for h, o in (offsets or {}).items()) or "clocks as they are"
+    print(f"---- {name}: {'one host' if one_host else 'four hosts'}, ttl={ttl}, {label}", flush=True)
+    with HostSystem(build, port, f"multihost/{name}", lan, ttl, offsets, one_host) as s:
+        watch_log = s.dir / "watch.lcmlog"
+        s.logger()
+        s.logger_as("watch", watch_log)  # beyond the end of the verified log: the replays and their effect
+        s.sim()
+        s.vision()
+        time.sleep(0.3)
+        s.controller(law="pmj", gain=2.0)
+        summary = s.monitor(timeout=15)
+        check(summary.get("converged") == "yes", "PMJ converges within 15 s")
+        check(float(summary["time_to_converge_s"]) < 10.0, f"in {summary['time_to_converge_s']} s (< 10 s)")
+        check(float(summary["final_error_px"]) < 0.5, f"final error {summary['final_error_px']} px (< 0.5 px)")
+        check(float(summary["max_abs_tz_m"]) < 0.01, f"max |tz| {summary['max_abs_tz_m']} m (< 1 cm)")
+
+        s.kill("vision")
+        time.sleep(0.3)
+        s.stop("logger")  # the verified log ends here, and it is the replays' source
+        s.replay(s.log, "FEATURES")
+        time.sleep(0.2)
+        s.kill("controller")
+        time.sleep(0.3)
+        twists_replayed_by = s.replay(s.log, "TWIST")
+        time.sleep(0.3)
+        s.stop()
+
+        v = s.verify_log()
+        check(v.get("twists", 0) > 100 and v.get("recomputed", 0) > 30, f"verify-log checked {v}")
+        check(v.get("mismatches") == 0 and v.get("unverifiable") == 0, "verify-log: 0 mismatches")
+        verified = s.csv(s.log, s.dir / "csv")
+        # Messages in the verified log, all replayed (FEATURES.csv has a row per point).
+        replayed = {c: len({(r["seq"], r["utime"]) for r in csv.DictReader(open(verified / f"{c}.csv"))})
+                    for c in ("FEATURES", "TWIST")}
+        log = s.channels(watch_log)
+        features, twists, poses = log["FEATURES"], log["TWIST"], log["CAMERA_POSE"]
+        driver = log["DRIVER_STATUS"]
+        # The first FEATURES replayed is the first of the run again: its seq goes back.
+        replay_at = next(g["log_utime"] for f, g in zip(features, features[1:]) if g["seq"] < f["seq"])
+        last_live = max(f["log_utime"] for f in features if f["log_utime"] < replay_at)
+        # The controller's last live twist, then the old TWISTs replayed (their seq goes back).
+        twist_replay = next(g["log_utime"] for t, g in zip(twists, twists[1:]) if g["seq"] < t["seq"])
+        last_twist = max(t["log_utime"] for t in twists if t["log_utime"] < twist_replay)
+        after = [t for t in twists if last_live < t["log_utime"] <= last_twist]
+        stale = next((t for t in after if t["status"] == STATUS_STALE and not moving(t)), None)
+        check(stale is not None, "vision killed: the controller commands zero (stale)")
+        delay = (stale["log_utime"] - last_live) / 1e6
+        check(delay <= STALE_S + 2 * TICK_S + SLACK_S,
+              f"{delay * 1000:.0f} ms after the last features (<= 100 ms + 2 ticks + {SLACK_S * 1000:.0f} ms)")
+        later = [t for t in after if t["log_utime"] >= stale["log_utime"]]
+        check(all(t["status"] == STATUS_STALE and not moving(t) for t in later),
+              f"and stays at zero, stale, through the replay of {replayed['FEATURES']} old FEATURES "
+              f"({len(later)} twists): none of them was stepped")
+        tripped = next((p for p in poses if p["log_utime"] > last_twist and p["watchdog"] == 1), None)
+        check(tripped is not None, "controller killed: the driver's watchdog trips")
+        delay = (tripped["log_utime"] - last_twist) / 1e6
+        check(delay <= WATCHDOG_S + 0.1, f"{delay * 1000:.0f} ms after the last twist (<= 100 ms watchdog + 100 ms)")
+        before = [d for d in driver if d["log_utime"] < twist_replay][-1]
+        final = driver[-1]
+        check(final["log_utime"] > twists_replayed_by, "a DRIVER_STATUS after the replay")
+        check(final["twists_accepted"] == before["twists_accepted"],
+              f"no replayed TWIST is accepted ({final['twists_accepted']:.0f} accepted before and after)")
+        stale_seq = final["refused_stale_seq"] - before["refused_stale_seq"]
+        check(stale_seq >= 0.9 * replayed["TWIST"], f"{stale_seq:.0f} of {replayed['TWIST']} refused as stale seq")
+        still = [p for p in poses if p["log_utime"] >= twist_replay]
+        check(len(still) > 0 and all(not moving(p) and (p["x"], p["y"], p["z"]) == (still[0]["x"], still[0]["y"],
+                                                                                      still[0]["z"]) for p in still),
+              f"and the camera stays still ({len(still)} poses)")
+        twists_live = [t for t in log["TWIST"] if t["log_utime"] <= last_twist]
+        check(final["refused_other_controller"] == 0 and before["refused_stale_seq"] == 0,
+              f"before the replays the driver refused none of the controller's {len(twists_live)} twists")
+        return verified
+
+
+def nothing_crosses(build, port, lan):
+    """ttl=0 on every host: each host's logger hears its own host only."""
+    print("---- ttl0: four hosts, ttl=0", flush=True)
+    with HostSystem(build, port, "multihost/ttl0", lan, 0) as s:
+        logs = {h: s.dir / f"{h}.lcmlog" for h in HOSTS}
+        for host, log in logs.items():
+            s.logger_as(f"logger-{host}", log)
+        s.sim()
+        s.vision()
+        s.controller(law="pmj", gain=2.0)
+        time.sleep(2.5)
+        alive = [n for n in ("sim", "vision", "controller") if s.procs[n].poll() is None]
+        s.stop()
+        check(len(alive) == 3, f"the processes ran ({', '.join(alive)})")
+        seen = {h: s.channels(log) for h, log in logs.items()}
+        # CONTROLLER_CONFIG.desired is the config's second table, not a channel.
+        names = {h: sorted(k for k in tables if k != "LCM_SELF_TEST" and "." not in k) for h, tables in seen.items()}
+        print(f"     channels heard per host: {names}")
+        check(names["sim"] == ["CAMERA_POSE", "DRIVER_STATUS"], "the simulator's host hears itself only")
+        check(names["controller"] == ["CONTROLLER_CONFIG", "CONTROLLER_STATUS", "TWIST"],
+              "the controller's host hears itself only")
+        check(names["vision"] == [] and names["logger"] == [], "vision (no pose, no image) and the fourth host hear nothing")
+        twists, statuses = seen["controller"]["TWIST"], seen["controller"]["CONTROLLER_STATUS"]
+        check(len(twists) > 100 and all(t["status"] == STATUS_NO_FEATURES and not moving(t) and t["features_seq"] == -1
+                                        for t in twists), f"all {len(twists)} twists are zero: no features")
+        check(len(statuses) > 10 and all(st["state"] == STATE_WAITING and st["features_seq"] == -1 for st in statuses)
+              and statuses[-1]["message"] == "no features received yet",
+              f"CONTROLLER_STATUS: waiting, '{statuses[-1]['message']}'")
+        check(seen["sim"]["DRIVER_STATUS"][-1]["twists_accepted"] == 0, "the driver heard no twist")
+
+
+def latency(build, csv_dir):
+    out = subprocess.run([sys.executable, str(ROOT / "tools" / "launch" / "timing_report.py"), "--csv", str(csv_dir)],
+                         capture_output=True, text=True, timeout=60, check=True).stdout
+    m = re.search(r"latency image utime -> twist publish: p50 ([\d.]+) ms, p99 ([\d.]+) ms", out)
+    return float(m.group(1)), float(m.group(2)), out
+
+
+def test(build, port):
+    lan = VirtualLan(port)
+    try:
+        why = lan.create()
+        if why:
+            print(f"SKIP: cannot build the virtual LAN: {why}")
+            sys.exit(SKIP)
+        started = time.monotonic()
+        one = servo_run(build, port, lan, "one_host", ttl=0, one_host="sim")
+        lan_csv = servo_run(build, port, lan, "ttl1")
+        nothing_crosses(build, port, lan)
+        for host in ("vision", "controller", "sim"):
+            for sign in (+1, -1):
+                servo_run(build, port, lan, f"{host}_{'plus' if sign > 0 else 'minus'}2s",
+                          offsets={host: sign * OFFSET_US})
+        single, multi = latency(build, one), latency(build, lan_csv)
+        print(f"---- timing_report.py, one host (loopback):\n{single[2]}---- timing_report.py, four hosts (veth LAN):\n"
+              f"{multi[2]}")
+        print(f"latency image -> twist, one host (loopback):  p50 {single[0]:.2f} ms, p99 {single[1]:.2f} ms")
+        print(f"latency image -> twist, four hosts (veth LAN): p50 {multi[0]:.2f} ms, p99 {multi[1]:.2f} ms")
+        print(f"{time.monotonic() - started:.0f} s for the runs")
+    finally:
+        lan.delete()
+        check(not any(Path("/run/netns", lan.ns(h)).exists() for h in HOSTS) and not Path("/run/netns", lan.lan).exists(),
+              "the namespaces are gone")
+
+
+def main():
+    import argparse
+    p = argparse.ArgumentParser()
+    p.add_argument("--build", required=True)
+    p.add_argument("--port", type=int, required=True)
+    a = p.parse_args()
+    if os.geteuid() != 0 or shutil.which("ip") is None:
+        print("SKIP: network namespaces need root and iproute2's `ip`" +
+              (" (not root)" if os.geteuid() != 0 else " (no `ip` on PATH)"))
+        sys.exit(SKIP)
+    try:
+        test(a.build, a.port)
+    except Failure:
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
