@@ -234,7 +234,8 @@ def latency(build, csv_dir):
     out = subprocess.run([sys.executable, str(ROOT / "tools" / "launch" / "timing_report.py"), "--csv", str(csv_dir)],
                          capture_output=True, text=True, timeout=60, check=True).stdout
     m = re.search(r"latency image utime -> twist publish: p50 ([\d.]+) ms, p99 ([\d.]+) ms", out)
-    return float(m.group(1)), float(m.group(2)), out
+    bus = re.search(r"\(the bus, one hop; same clock needed\): p50 ([\d.]+) ms, p99 ([\d.]+) ms", out)
+    return float(m.group(1)), float(m.group(2)), out, float(bus.group(1)), float(bus.group(2))
 
 
 def test(build, port):
@@ -255,8 +256,9 @@ def test(build, port):
         single, multi = latency(build, one), latency(build, lan_csv)
         print(f"---- timing_report.py, one host (loopback):\n{single[2]}---- timing_report.py, four hosts (veth LAN):\n"
               f"{multi[2]}")
-        print(f"latency image -> twist, one host (loopback):  p50 {single[0]:.2f} ms, p99 {single[1]:.2f} ms")
-        print(f"latency image -> twist, four hosts (veth LAN): p50 {multi[0]:.2f} ms, p99 {multi[1]:.2f} ms")
+        for where, r in (("one host (loopback) ", single), ("four hosts (veth LAN)", multi)):
+            print(f"{where}: image -> twist p50 {r[0]:.2f} ms, p99 {r[1]:.2f} ms; "
+                  f"twist -> logger (one hop) p50 {r[3]:.3f} ms, p99 {r[4]:.3f} ms")
         print(f"{time.monotonic() - started:.0f} s for the runs")
     finally:
         lan.delete()

@@ -42,6 +42,9 @@ def main(argv):
         if key in logged_at:
             vision.append((logged_at[key] - int(t["features_utime"])) * 1e-3)
             control.append((int(t["utime"]) - logged_at[key]) * 1e-3)
+    # Compares the controller's clock with the logger's: meaningful only when they are one clock (one
+    # machine, or namespaces of one kernel), where it is what the bus alone adds to a twist.
+    bus = [(int(t["log_utime"]) - int(t["utime"])) * 1e-3 for t in twists]
     periods = [(int(b["utime"]) - int(a_["utime"])) * 1e-6 for a_, b in zip(twists, twists[1:])]
     jitter = [abs(p - nominal) * 1e6 for p in periods]
     last = statuses[-1]
@@ -53,6 +56,8 @@ def main(argv):
           f"p50 {percentile(vision, 50):.2f} ms, p99 {percentile(vision, 99):.2f} ms")
     print(f"  and features received -> twist published (wait for the tick, step, send): "
           f"p50 {percentile(control, 50):.2f} ms, p99 {percentile(control, 99):.2f} ms")
+    print(f"twist published -> received by the logger (the bus, one hop; same clock needed): "
+          f"p50 {percentile(bus, 50):.3f} ms, p99 {percentile(bus, 99):.3f} ms")
     windows = [float(s_["jitter_p99"]) * 1e6 for s_ in statuses if int(s_["ticks"]) > 1]
     print(f"period: mean {sum(periods) / len(periods) * 1e3:.4f} ms; jitter |period - nominal|: "
           f"p50 {percentile(jitter, 50):.0f} us, p99 {percentile(jitter, 99):.0f} us, max {max(jitter):.0f} us")
