@@ -30,7 +30,7 @@ while(system_tests)
 endwhile()
 
 # Across hosts: four network namespaces on a virtual LAN (needs root and iproute2; skipped otherwise).
-# Nine runs of the system one after the other: about two minutes.
+# Fifteen runs of the system one after the other: about a minute and a half.
 add_test(NAME system.multihost_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.py --build ${CMAKE_BINARY_DIR} --port 7850)
 set_tests_properties(system.multihost_test PROPERTIES LABELS "system;netns" TIMEOUT 300 PROCESSORS 2

@@ -12,7 +12,9 @@ their own. Skipped (exit 77) where namespaces cannot be made (not root, no `ip`)
   killed, the controller commands zero within its stale threshold and stays at zero while old
   FEATURES are replayed; the controller killed, the driver's watchdog trips and every replayed old
   TWIST is refused.
-- Latency image -> twist (timing_report.py) on the LAN beside the same run on one host, printed.
+- `tools/esm launch --only` on each host (docs/system.md's recipe) converges, and its log verifies.
+- Latency image -> twist (timing_report.py) on the LAN beside the same run on one host, printed
+  (docs/benchmarks.md).
 
 Every time compared is the logger's receive time (log_utime), one clock, whatever the offsets."""
 import csv
@@ -127,7 +129,7 @@ def moving(t):
 
 
 def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
-    """The default scenario, then the stale-command checks; returns the verified log's CSV folder."""
+    """The default scenario, then the stale-command checks."""
     label = ", ".join(f"{h} clock {o / 1e6:+.0f} s" for h, o in (offsets or {}).items()) or "clocks as they are"
     print(f"---- {name}: {'one host' if one_host else 'four hosts'}, ttl={ttl}, {label}", flush=True)
     with HostSystem(build, port, f"multihost/{name}", lan, ttl, offsets, one_host) as s:
@@ -203,7 +205,6 @@ def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
         twists_live = [t for t in log["TWIST"] if t["log_utime"] <= last_twist]
         check(final["refused_other_controller"] == 0 and before["refused_stale_seq"] == 0,
               f"before the replays the driver refused none of the controller's {len(twists_live)} twists")
-        return verified
 
 
 def nothing_crosses(build, port, lan):
@@ -273,6 +274,19 @@ def launch_per_host(build, port, lan):
           f"its log verifies: {v}")
 
 
+def latency_run(build, port, lan, name, ttl, one_host=None, seconds=6.0):
+    """The default scenario for `seconds`, logged; returns timing_report's figures of its log."""
+    with HostSystem(build, port, f"multihost/{name}", lan, ttl, one_host=one_host) as s:
+        s.logger()
+        s.sim()
+        s.vision()
+        time.sleep(0.3)
+        s.controller(law="pmj", gain=2.0)
+        time.sleep(seconds)
+        s.stop()
+        return latency(build, s.csv(s.log, s.dir / "csv"))
+
+
 def latency(build, csv_dir):
     out = subprocess.run([sys.executable, str(ROOT / "tools" / "launch" / "timing_report.py"), "--csv", str(csv_dir)],
                          capture_output=True, text=True, timeout=60, check=True).stdout
@@ -289,20 +303,21 @@ def test(build, port):
             print(f"SKIP: cannot build the virtual LAN: {why}")
             sys.exit(SKIP)
         started = time.monotonic()
-        one = servo_run(build, port, lan, "one_host", ttl=0, one_host="sim")
-        lan_csv = servo_run(build, port, lan, "ttl1")
+        servo_run(build, port, lan, "one_host", ttl=0, one_host="sim")
+        servo_run(build, port, lan, "ttl1")
         nothing_crosses(build, port, lan)
         launch_per_host(build, port, lan)
         for host in ("vision", "controller", "sim"):
             for sign in (+1, -1):
                 servo_run(build, port, lan, f"{host}_{'plus' if sign > 0 else 'minus'}2s",
                           offsets={host: sign * OFFSET_US})
-        single, multi = latency(build, one), latency(build, lan_csv)
-        print(f"---- timing_report.py, one host (loopback):\n{single[2]}---- timing_report.py, four hosts (veth LAN):\n"
-              f"{multi[2]}")
-        for where, r in (("one host (loopback) ", single), ("four hosts (veth LAN)", multi)):
-            print(f"{where}: image -> twist p50 {r[0]:.2f} ms, p99 {r[1]:.2f} ms; "
-                  f"twist -> logger (one hop) p50 {r[3]:.3f} ms, p99 {r[4]:.3f} ms")
+        # Latency: one host and the LAN, twice each, alternating, so that a change of load shows.
+        for round_ in (1, 2):
+            for where, ttl, one_host in (("one host (loopback) ", 0, "sim"), ("four hosts (veth LAN)", 1, None)):
+                r = latency_run(build, port, lan, f"latency_{ttl}_{round_}", ttl, one_host)
+                print(f"---- timing_report.py, {where.strip()}, round {round_}:\n{r[2]}", end="")
+                print(f"{where}: image -> twist p50 {r[0]:.2f} ms, p99 {r[1]:.2f} ms; "
+                      f"twist -> logger (one hop) p50 {r[3]:.3f} ms, p99 {r[4]:.3f} ms", flush=True)
         print(f"{time.monotonic() - started:.0f} s for the runs")
     finally:
         lan.delete()
