@@ -7,8 +7,9 @@ their own. Skipped (exit 77) where namespaces cannot be made (not root, no `ip`)
 - ttl=0 (the default URL's): nothing crosses: each host hears only itself, and the controller commands
   zero, reporting that no features arrived.
 - An offset of +2 s or -2 s on the clock of the vision, the controller or the simulator host
-  (ESM_CLOCK_OFFSET_US; in simulation the simulator stamps the exposure, CAMERA_POSE's utime, that
-  FEATURES carry) changes nothing: the run converges, and no stale command is accepted: vision
+  (ESM_CLOCK_OFFSET_US, checked to show in the utimes that host stamps; in simulation the simulator
+  stamps the exposure, CAMERA_POSE's utime, that FEATURES carry, and vision stamps nothing) changes
+  nothing: the run converges, and no stale command is accepted: vision
   killed, the controller commands zero within its stale threshold and stays at zero while old
   FEATURES are replayed; the controller killed, the driver's watchdog trips and every replayed old
   TWIST is refused.
@@ -22,6 +23,7 @@ import os
 import re
 import shutil
 import signal
+import statistics
 import subprocess
 import sys
 import time
@@ -43,6 +45,9 @@ OFFSET_US = 2_000_000
 STATUS_NO_FEATURES, STATUS_STALE = 3, 4
 STATE_WAITING = 0
 MOVING = ("vx", "vy", "vz", "wx", "wy", "wz")
+# Whose clock each channel's utime is. FEATURES carry the image's exposure, which in simulation is
+# the CAMERA_POSE the image was rendered at: vision in render mode stamps nothing of its own.
+STAMPED_BY = {"TWIST": "controller", "CAMERA_POSE": "sim", "FEATURES": "sim"}
 
 
 def ip(*args):
@@ -174,6 +179,13 @@ def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
         twist_replay = next(g["log_utime"] for t, g in zip(twists, twists[1:]) if g["seq"] < t["seq"])
         last_twist = max(t["log_utime"] for t in twists if t["log_utime"] < twist_replay)
         after = [t for t in twists if last_live < t["log_utime"] <= last_twist]
+        live = {"TWIST": [t for t in twists if t["log_utime"] <= last_twist], "CAMERA_POSE": poses,
+                "FEATURES": [f for f in features if f["log_utime"] <= last_live]}
+        for channel, host in STAMPED_BY.items():
+            skew = statistics.median(r["utime"] - r["log_utime"] for r in live[channel]) / 1e6
+            expected = (offsets or {}).get(host, 0) / 1e6
+            check(abs(skew - expected) < 0.2, f"{channel} utimes are {skew:+.3f} s off the logger's clock: "
+                                              f"the {host} host's offset ({expected:+.0f} s)")
         stale = next((t for t in after if t["status"] == STATUS_STALE and not moving(t)), None)
         check(stale is not None, "vision killed: the controller commands zero (stale)")
         delay = (stale["log_utime"] - last_live) / 1e6
