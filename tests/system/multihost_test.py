@@ -29,7 +29,8 @@ import sys
 import time
 from pathlib import Path
 
-from system_harness import DEFAULT_START, Failure, System, check
+from default_scenario_test import check_final_pose
+from system_harness import Failure, System, check
 
 SKIP = 77  # SKIP_RETURN_CODE in CMakeLists.txt
 ROOT = Path(__file__).resolve().parents[2]
@@ -40,7 +41,7 @@ HOST_OF = {"vision": "vision", "controller": "controller", "sim": "sim", "logger
 STALE_S = 0.1    # the controller's default stale threshold: 3 camera periods at 30 Hz
 TICK_S = 0.01    # the controller's default 100 Hz loop
 WATCHDOG_S = 0.1  # esm-sim's default watchdog
-SLACK_S = 0.03   # LCM over the veth LAN and the logger's own wake-up; 12 ms was the worst seen
+SLACK_S = 0.03   # LCM over the veth LAN and the logger's wake-up; seen: at most 9 ms over the threshold
 OFFSET_US = 2_000_000
 STATUS_NO_FEATURES, STATUS_STALE = 3, 4
 STATE_WAITING = 0
@@ -179,6 +180,9 @@ def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
         twist_replay = next(g["log_utime"] for t, g in zip(twists, twists[1:]) if g["seq"] < t["seq"])
         last_twist = max(t["log_utime"] for t in twists if t["log_utime"] < twist_replay)
         after = [t for t in twists if last_live < t["log_utime"] <= last_twist]
+        # The final pose at rest, as default_scenario_test's after its stop: here the stale zero
+        # stopped the camera (a pose sampled while it still crept gave mixes up to 1.3 mm).
+        check_final_pose([p for p in poses if p["log_utime"] < twist_replay][-1])
         live = {"TWIST": [t for t in twists if t["log_utime"] <= last_twist], "CAMERA_POSE": poses,
                 "FEATURES": [f for f in features if f["log_utime"] <= last_live]}
         for channel, host in STAMPED_BY.items():
@@ -189,8 +193,13 @@ def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
         stale = next((t for t in after if t["status"] == STATUS_STALE and not moving(t)), None)
         check(stale is not None, "vision killed: the controller commands zero (stale)")
         delay = (stale["log_utime"] - last_live) / 1e6
-        check(delay <= STALE_S + 2 * TICK_S + SLACK_S,
-              f"{delay * 1000:.0f} ms after the last features (<= 100 ms + 2 ticks + {SLACK_S * 1000:.0f} ms)")
+        # As stale_features_test: a tick that woke late on a loaded machine delays the first zero by as
+        # much; the controller's own stamps (differences of one clock) show how late its ticks were.
+        window = [t["utime"] for t in twists if last_live <= t["log_utime"] <= stale["log_utime"]]
+        late = max(max((b - a for a, b in zip(window, window[1:])), default=0) / 1e6 - TICK_S, 0.0)
+        check(delay <= STALE_S + 2 * TICK_S + SLACK_S + late,
+              f"{delay * 1000:.0f} ms after the last features (<= 100 ms + 2 ticks + {SLACK_S * 1000:.0f} ms "
+              f"+ {late * 1000:.1f} ms that the controller's ticks woke late)")
         later = [t for t in after if t["log_utime"] >= stale["log_utime"]]
         check(all(t["status"] == STATUS_STALE and not moving(t) for t in later),
               f"and stays at zero, stale, through the replay of {replayed['FEATURES']} old FEATURES "
