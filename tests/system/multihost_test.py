@@ -69,9 +69,17 @@ class VirtualLan:
         return f"{self.prefix}-{host}"
 
     def delete(self):
+        """Deletes the namespaces, and first ends what still runs in them: the processes of a run that
+        was itself killed would otherwise live on in the unnamed namespaces."""
         for name in [self.ns(h) for h in HOSTS] + [self.lan]:
-            if Path("/run/netns", name).exists():
-                ip("netns", "delete", name)
+            if not Path("/run/netns", name).exists():
+                continue
+            for pid in ip("netns", "pids", name).stdout.split():
+                try:
+                    os.kill(int(pid), signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            ip("netns", "delete", name)
 
     def create(self):
         """None when made, else why not."""
