@@ -207,7 +207,10 @@ int run(const SimConfig& c) {
       std::cerr << "\n";
     }
     if (tick % publish_every == 0) {
-      const std::int64_t utime = realtime_us();
+      // The instant the pose holds at is this tick's wake-up, not the publication: stamped at the
+      // publication, a tick preempted after its step would squeeze two stamps closer than the
+      // simulated time between them.
+      const std::int64_t utime = realtime_us() - (monotonic_ns() - now_ns) / 1000;
       const camera_pose_t pose =
           camera_pose_message(body.T_world_camera(), body.camera_twist(), gate.state() == GateState::watchdog, utime, pose_seq);
       pose_out.publish(pose);
