@@ -2,8 +2,8 @@
 """tools/esm mutate: plant each curated bug of mutations.py, one at a time, in a scratch copy of the
 working tree, rebuild incrementally, run the suite, and say which tests caught it.
 
-A mutation is *killed* when some test fails (or times out) with it in place, and *survives* when the
-whole suite passes. The suite runs in stages, fastest first (unit; paper and accuracy; the system
+A mutation is *killed* when some test fails (or times out) with it in place, twice (a failing test
+runs once more, alone), and *survives* when the whole suite passes. The suite runs in stages, fastest first (unit; paper and accuracy; the system
 and viewer tests); the first stage that fails names the killers and ends that mutation's run. The
 unmutated copy must pass every stage first, or nothing it says would mean anything."""
 import argparse
@@ -70,12 +70,16 @@ def failed_tests(output):
 
 
 def run_suite(scratch, jobs):
-    """(None, []) when every stage passes, else (stage, the tests that failed in it)."""
+    """(None, []) when every stage passes, else (stage, the tests that failed in it). A test that fails
+    is run once more, alone: only a second failure counts, so that a timing test upset by the
+    machine's load does not pass for a kill."""
     for name, selection, timeout in STAGES:
-        done = subprocess.run(["ctest", "--test-dir", str(scratch / "build"), "-j", str(jobs), "--timeout", str(timeout),
-                               *selection], capture_output=True, text=True)
+        ctest = ["ctest", "--test-dir", str(scratch / "build"), "--timeout", str(timeout)]
+        done = subprocess.run([*ctest, "-j", str(jobs), *selection], capture_output=True, text=True)
         if done.returncode != 0:
-            return name, failed_tests(done.stdout) or ["(ctest failed: " + done.stdout[-300:].strip() + ")"]
+            again = subprocess.run([*ctest, "--rerun-failed"], capture_output=True, text=True)
+            if again.returncode != 0:
+                return name, failed_tests(again.stdout) or ["(ctest failed: " + again.stdout[-300:].strip() + ")"]
     return None, []
 
 
