@@ -40,7 +40,10 @@ def sync_sources(scratch):
         if copy.is_file() and copy.read_bytes() == origin.read_bytes():
             continue
         copy.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(origin, copy)
+        # A fresh mtime (not the origin's, which may be older than the scratch's objects), so that
+        # ninja rebuilds what depends on it.
+        shutil.copyfile(origin, copy)
+        shutil.copymode(origin, copy)
         changed += 1
     # The external test data sit beside the sources (../shared/data), as they do for the real tree.
     shared = ROOT.parent / "shared"
