@@ -20,8 +20,13 @@ class YamlParser {
   YamlParser(const YamlParser&) = delete;
   YamlParser& operator=(const YamlParser&) = delete;
 
-  // The next event's type; throws on a syntax error.
-  yaml_event_type_t next() {
+  // The next event; throws on a syntax error.
+  struct Event {
+    yaml_event_type_t type;
+    bool block_mapping;
+    std::size_t column;
+  };
+  Event next() {
     yaml_event_t event;
     if (!yaml_parser_parse(&parser_, &event)) {
       const yaml_mark_t& mark = parser_.problem_mark;
@@ -29,9 +34,11 @@ class YamlParser {
                                std::to_string(mark.column + 1) + ": " +
                                (parser_.problem != nullptr ? parser_.problem : "syntax error"));
     }
-    const yaml_event_type_t type = event.type;
+    const Event out{event.type,
+                    event.type == YAML_MAPPING_START_EVENT && event.data.mapping_start.style == YAML_BLOCK_MAPPING_STYLE,
+                    event.start_mark.column};
     yaml_event_delete(&event);
-    return type;
+    return out;
   }
 
  private:
@@ -52,8 +59,15 @@ void check_structure(const std::string& text) {
   YamlParser parser(checked);
   int documents = 0;
   int depth = 0;
-  for (yaml_event_type_t type = parser.next(); type != YAML_STREAM_END_EVENT; type = parser.next()) {
-    switch (type) {
+  bool root = false;
+  for (YamlParser::Event event = parser.next(); event.type != YAML_STREAM_END_EVENT; event = parser.next()) {
+    // OpenCV's stream loop hangs when its root collection ends before the text does. A block
+    // mapping whose keys start in the first column ends only where the document does.
+    if (root && !(event.block_mapping && event.column == 0)) {
+      throw std::runtime_error("must be a map of 'key: value' lines, the keys in the first column");
+    }
+    root = event.type == YAML_DOCUMENT_START_EVENT;
+    switch (event.type) {
       case YAML_DOCUMENT_START_EVENT:
         if (++documents > 1) throw std::runtime_error("holds more than one YAML document");
         break;

@@ -122,8 +122,9 @@ int main(int argc, char** argv) {
   for (const auto& entry : fs::directory_iterator(source / "scene" / "scenes")) {
     fs::copy_file(entry.path(), out / "fuzz_scene" / entry.path().filename(), fs::copy_options::overwrite_existing);
   }
-  // Once a hang of OpenCV's YAML parser (yaml_file.hpp): every run starts from it again.
+  // Once hangs of OpenCV's YAML parser (yaml_file.hpp): every run starts from them again.
   std::ofstream(out / "fuzz_scene" / "opencv_yaml_hang.yaml") << "%YAML:1.0\n cy: 2\ns  -f\n";
+  std::ofstream(out / "fuzz_scene" / "opencv_yaml_hang_scalar.yaml") << "%YAML:1.0\n cy:$\ns  -f\n@";
   fs::create_directories(out / "fuzz_robot_file");
   for (const auto& entry : fs::directory_iterator(source / "sim" / "robots")) {
     fs::copy_file(entry.path(), out / "fuzz_robot_file" / entry.path().filename(), fs::copy_options::overwrite_existing);

@@ -34,10 +34,18 @@ TEST(YamlFile, ReadsOpenCvsOwnFilesWithTheirHeaderAndTags) {
   EXPECT_EQ(static_cast<int>(parse_yaml_text("# no header\nx: 3\n")["x"]), 3);
 }
 
-// fuzz_scene's hang, reduced: OpenCV 4.6 loops forever on it inside cv::FileStorage's constructor.
-TEST(YamlFile, TheTextThatHangsOpenCvIsRefusedWithItsLine) {
-  const std::string problem = refusal("%YAML:1.0\n cy: 2\ns  -f\n");
-  EXPECT_NE(problem.find("not valid YAML at line 3"), std::string::npos) << problem;
+// fuzz_scene's hangs, reduced: OpenCV 4.6 loops forever on each inside cv::FileStorage's constructor.
+// The first is not YAML (and its root is indented); the second is, a one-scalar document, which
+// OpenCV reads as a map that ends on the first line.
+TEST(YamlFile, TheTextsThatHangOpenCvAreRefused) {
+  const std::string not_yaml = refusal("%YAML:1.0\n cy: 2\ns  -f\n");
+  EXPECT_NE(not_yaml.find("keys in the first column"), std::string::npos) << not_yaml;
+  EXPECT_NE(refusal("a: 1\n b: 2\n").find("not valid YAML at line 2"), std::string::npos);
+  const std::string a_scalar = refusal("%YAML:1.0\n cy:$\ns  -f\n@");
+  EXPECT_NE(a_scalar.find("must be a map"), std::string::npos) << a_scalar;
+  EXPECT_NE(refusal("  a: 1\n  b: 2\n").find("keys in the first column"), std::string::npos);
+  EXPECT_NE(refusal("{a: 1}\n").find("must be a map"), std::string::npos);
+  EXPECT_NE(refusal("- 1\n- 2\n").find("must be a map"), std::string::npos);
 }
 
 TEST(YamlFile, RefusesWhatOpenCvCannotReadSafely) {
@@ -46,8 +54,8 @@ TEST(YamlFile, RefusesWhatOpenCvCannotReadSafely) {
   EXPECT_NE(refusal("a: 1\n---\nb: 2\n").find("more than one YAML document"), std::string::npos);
   EXPECT_NE(refusal("a: &x [1, 2]\nb: *x\n").find("alias"), std::string::npos);
   EXPECT_NE(refusal("a: [1, 2\n").find("not valid YAML"), std::string::npos);
-  std::string deep;
-  for (int i = 0; i <= kMaxYamlDepth; ++i) deep += "[";
+  std::string deep = "x: ";
+  for (int i = 1; i <= kMaxYamlDepth; ++i) deep += "[";
   EXPECT_NE(refusal(deep).find("nests deeper than"), std::string::npos) << refusal(deep);
   std::string just_deep_enough = "x: ";
   for (int i = 1; i < kMaxYamlDepth; ++i) just_deep_enough += "[";

@@ -5,8 +5,9 @@
 // collection that ends before the text does, then a line starting with '-') its stream loop never
 // advances and never returns (fuzz_scene found it), and it recurses once per nesting level. So the
 // text is first read through read_text_file (bounded, no NUL) and parsed by libyaml, a small and
-// fuzzed YAML 1.1 parser; only one well-formed document, without aliases and at most kMaxYamlDepth
-// deep, reaches OpenCV, which then parses the same bytes from memory.
+// fuzzed YAML 1.1 parser; only one well-formed document whose root is a block mapping with its keys
+// in the first column (so that OpenCV's root ends where the text does), without aliases and at most
+// kMaxYamlDepth deep, reaches OpenCV, which then parses the same bytes from memory.
 
 #include <filesystem>
 #include <string>
