@@ -4,7 +4,7 @@ working tree, rebuild incrementally, run the suite, and say which tests caught i
 
 A mutation is *killed* when some test fails (or times out) with it in place, twice (a failing test
 runs once more, alone), and *survives* when the whole suite passes. The suite runs in stages, fastest first (unit; paper and accuracy; the system
-and viewer tests); the first stage that fails names the killers and ends that mutation's run. The
+tests); the first stage that fails names the killers and ends that mutation's run. The
 unmutated copy must pass every stage first, or nothing it says would mean anything."""
 import argparse
 import os
@@ -19,8 +19,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from mutations import MUTATIONS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
+# The viewer, install and multi-host (netns) tests are left out: none of the mutations is in their
+# code, and they take half the suite's time.
 STAGES = [("unit", ["-L", "^unit$"], 120), ("paper, accuracy", ["-L", "^(paper|accuracy)$"], 300),
-          ("system, viewer", ["-LE", "^(unit|paper|accuracy|install)$"], 300)]
+          ("system", ["-L", "^system$", "-LE", "^(viewer|install|netns)$"], 300)]
 
 
 def log(message):
