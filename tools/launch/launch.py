@@ -88,7 +88,9 @@ def parse_args(argv):
     p.add_argument("--log", help="the log file (default LOG_DIR/<time>.lcmlog)")
     p.add_argument("--publish-images", action="store_true", help="log the camera images too (about 300 KB each)")
     p.add_argument("--controller-rate", type=float, help="controller loop rate, Hz")
-    p.add_argument("--camera-rate", type=float, help="vision frame rate, Hz")
+    p.add_argument("--camera-rate", type=float,
+                   help="vision frame rate, Hz; 0: as fast as it can (the controller then keeps its 30 Hz "
+                        "stale threshold and step)")
     p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
     p.add_argument("--summary", help="also write the summary to this file")
     p.add_argument("--robot", help="simulate this arm (sim/robots/NAME.yaml, e.g. ur5e); default: the free camera")
@@ -171,7 +173,7 @@ class Run:
                 vision = [str(self.bin / "esm-vision"), "--lcm-url", url, "--scene", a.scene]
                 if a.publish_images:
                     vision.append("--publish-images")
-                if a.camera_rate:
+                if a.camera_rate is not None:
                     vision += ["--rate", str(a.camera_rate)]
                 self.start("vision", vision)
             if "controller" in parts:
@@ -217,7 +219,7 @@ class Run:
         controller += ["--desired-file", a.desired_file] if a.desired_file else ["--desired-pose", a.desired]
         if a.controller_rate:
             controller += ["--rate", str(a.controller_rate)]
-        if a.camera_rate:
+        if a.camera_rate:  # 0 (as fast as vision can) is no rate the controller can plan on
             controller += ["--camera-rate", str(a.camera_rate)]
         if a.realtime:
             controller.append("--realtime")
