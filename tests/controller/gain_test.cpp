@@ -27,6 +27,8 @@ TEST(Gain, SaturationFactorObeysTheTighterLimit) {
   const Twist twist = (Twist() << 0.3, 0.4, 0, 0, 0, 2.0).finished();  // |v| = 0.5, |w| = 2
   EXPECT_DOUBLE_EQ(saturation_factor(limits, twist), 0.2);
   EXPECT_DOUBLE_EQ(saturation_factor(limits, twist * 0.01), 1.0);
+  const Twist turning = (Twist() << 0.05, 0, 0, 0, 0, 2.0).finished();  // only |w| is over its limit
+  EXPECT_DOUBLE_EQ(saturation_factor(limits, turning), 0.25);
 }
 
 }  // namespace
