@@ -124,6 +124,26 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// A law that reports success with an infinite step (an overflow the law did not see) is refused:
+// the step commands zero and says so, it never publishes a non-finite twist.
+LawStatus overflowing_law(const LawInputs<6>&, const LawOptions&, QuasiNewtonMemory<6>&, Vector6d& direction) {
+  direction.setConstant(std::numeric_limits<double>::infinity());
+  return LawStatus::ok;
+}
+
+TEST(VisualServo, ANonFiniteStepIsRefusedNotCommanded) {
+  const Law<6> overflowing{{"overflowing", "test", "none", false}, &overflowing_law};
+  for (const bool saturated : {false, true}) {
+    ServoConfig config = config_for("pmj");
+    config.law = &overflowing;
+    if (!saturated) config.saturation.reset();
+    ServoState state(6);
+    const ServoOutput out = servo_step(config, seen_from(pose(0.02, 0, 0, 0, 0, 0)), seen_from(pose(0, 0, 0, 0, 0, 0)), state);
+    EXPECT_EQ(out.status, ServoStatus::non_finite_output) << "saturated " << saturated;
+    EXPECT_TRUE(out.twist.isZero(0.0)) << out.twist.transpose();
+  }
+}
+
 TEST(VisualServo, AStateForOtherPointCountsIsASizeMismatch) {
   const PointFeatures f = seen_from(pose(0, 0, 0, 0, 0, 0));
   ServoState state(5);
