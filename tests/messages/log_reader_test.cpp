@@ -90,6 +90,8 @@ TEST_F(LogReader, AnEventClaimingTwoGigabytesIsRefusedWithoutReadingIt) {
   EXPECT_EQ(s.end, LogEnd::truncated);
   EXPECT_EQ(seen, 0);
   EXPECT_EQ(s.end_offset, 0);
+  // Refused from its header, before 2 GB are allocated for it, not after a short read.
+  EXPECT_EQ(s.problem, "an event claims more bytes than the file has left");
 }
 
 TEST_F(LogReader, FlippedBitsInAHeaderAreReportedAsDamage) {
