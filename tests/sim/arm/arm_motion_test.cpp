@@ -83,6 +83,31 @@ TEST(ArmMotion, ANearJointLimitSlowsTheArmAndItStopsAtTheLimitNamingTheJoint) {
   EXPECT_NE(arm.last_tick().condition, MotionCondition::joint_limit_stopped);
 }
 
+// Inside limit_margin of a limit a joint may move at most velocity_limit * distance / limit_margin, so
+// that even a slow approach, which the braking distance alone would let through at full command,
+// creeps into the limit. At 0.2 rad/s the ramp binds from 6.4 mrad out, the braking profile
+// (sqrt(2 a d), a = 10 rad/s^2) only from 2 mrad.
+TEST(ArmMotion, ASlowApproachToALimitFollowsTheMarginsRamp) {
+  RobotModel robot = ur5e();
+  robot.joint_max(5) = 0.5;
+  ArmMotion arm(robot, robot.start_joints);
+  const Twist slow_roll = (Twist() << 0, 0, 0, 0, 0, 0.2).finished();
+  double worst_over_ramp = 0.0;
+  int inside = 0;
+  for (int i = 0; i < 6000; ++i) {
+    arm.step(slow_roll, kDt);
+    const double distance = 0.5 - arm.position()(5);
+    if (distance < robot.limit_margin / 20) {
+      ++inside;
+      const double ramp = robot.velocity_limit(5) * distance / robot.limit_margin;
+      worst_over_ramp = std::max(worst_over_ramp, std::abs(arm.velocity()(5)) - ramp);
+    }
+  }
+  EXPECT_GT(inside, 10) << "the joint never came within 5 mrad of its limit";
+  // 0.01 rad/s: the acceleration limit's lag behind the ramp over one 1 ms tick, and more.
+  EXPECT_LE(worst_over_ramp, 0.01) << "rad/s faster than the margin's ramp allows";
+}
+
 // The camera twist that turns joint 5 (the second wrist joint) alone, at the arm's configuration.
 Twist twist_turning_joint(const ArmMotion& arm, int joint, double rate) {
   const Matrix6d J = arm.kinematics().jacobian(arm.position());
