@@ -22,9 +22,15 @@ def test(build, port):
 
         # The same run, checked against another law's configuration: every moving twist must differ.
         tampered = s.dir / "tampered.lcmlog"
-        subprocess.run([str(s.tools.parent / "tests" / "system" / "esm-log-tamper-config"), str(s.log), str(tampered), "jp-current"], check=True)
+        tamper = str(s.tools.parent / "tests" / "system" / "esm-log-tamper-config")
+        subprocess.run([tamper, str(s.log), str(tampered), "law", "jp-current"], check=True)
         w = s.verify_log(tampered)
         check(w.get("mismatches", 0) > 20, f"with the wrong law, verify-log finds {w.get('mismatches')} mismatches")
+        # The twists' velocities as logged, their status not: a twist is its status too.
+        subprocess.run([tamper, str(s.log), str(tampered), "status", "1"], check=True)
+        w = s.verify_log(tampered)
+        check(w.get("mismatches", 0) > 20, f"with moving twists marked rank-deficient, verify-log finds "
+                                           f"{w.get('mismatches')} mismatches")
 
 
 if __name__ == "__main__":
