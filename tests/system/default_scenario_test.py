@@ -60,7 +60,7 @@ def test(build, port):
         check_final_pose(s.channels()["CAMERA_POSE"][-1])
         v = s.verify_log()
         check(v.get("twists", 0) > 100 and v.get("recomputed", 0) > 30, f"verify-log checked {v}")
-        check(v.get("mismatches") == 0 and v.get("unverifiable") == 0, "verify-log: 0 mismatches")
+        s.check_log_verifies(v)
 
 
 if __name__ == "__main__":

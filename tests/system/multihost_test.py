@@ -174,7 +174,7 @@ def servo_run(build, port, lan, name, ttl=1, offsets=None, one_host=None):
 
         v = s.verify_log()
         check(v.get("twists", 0) > 100 and v.get("recomputed", 0) > 30, f"verify-log checked {v}")
-        check(v.get("mismatches") == 0 and v.get("unverifiable") == 0, "verify-log: 0 mismatches")
+        s.check_log_verifies(v)
         verified = s.csv(s.log, s.dir / "csv")
         # Messages in the verified log, all replayed (FEATURES.csv has a row per point).
         replayed = {c: len({(r["seq"], r["utime"]) for r in csv.DictReader(open(verified / f"{c}.csv"))})
@@ -300,8 +300,8 @@ def launch_per_host(build, port, lan):
           "only the host with the logger writes a log")
     with System(build, port, "multihost/launch") as s:
         v = s.verify_log(log)
-    check(v.get("twists", 0) > 100 and v.get("mismatches") == 0 and v.get("unverifiable") == 0,
-          f"its log verifies: {v}")
+        check(v.get("twists", 0) > 100, f"its log holds {v.get('twists', 0)} twists")
+        s.check_log_verifies(v, log)
 
 
 def latency_run(build, port, lan, name, ttl, one_host=None, seconds=6.0):

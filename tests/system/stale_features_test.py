@@ -46,7 +46,7 @@ def test(build, port):
         check(resumed is not None, "it commands motion again once vision restarts")
         print(f"     resumed {(resumed['utime'] - restarted_at) / 1000:.0f} ms after the restart")
         v = s.verify_log()
-        check(v.get("mismatches") == 0 and v.get("unverifiable") == 0, f"verify-log: 0 mismatches ({v})")
+        s.check_log_verifies(v)
 
 
 if __name__ == "__main__":

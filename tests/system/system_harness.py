@@ -96,6 +96,21 @@ class System:
         fields = out.stdout.split()
         return dict(zip(fields[::2], map(int, fields[1::2])))
 
+    def check_log_verifies(self, v, log=None):
+        """esm-verify-log's verdict (v, from verify_log) as the tests take it: no twist differs in any
+        bit, none is out of order, and any twist it could not check names a FEATURES message that the
+        logger lost (a gap in FEATURES' seq). lcm-logger is not a real-time process: on a loaded
+        machine it drops a packet now and then (docs/reliability.md, "Soak"); that is the logger's
+        loss, not the controller's error, and a few are allowed."""
+        lost = 0
+        if v.get("unverifiable", 0) > 0:
+            seqs = sorted({int(f["seq"]) for f in self.channels(log).get("FEATURES", [])})
+            lost = sum(b - a - 1 for a, b in zip(seqs, seqs[1:]) if b > a + 1)
+        # A lost frame leaves the twists of its ticks unverifiable: about 3 at 100 Hz and 30 frames/s.
+        explained = v.get("unverifiable", 0) <= 10 * lost and lost <= 0.02 * max(1, v.get("recomputed", 0))
+        check(v.get("mismatches") == 0 and v.get("out_of_order", 0) == 0 and explained,
+              f"verify-log: 0 mismatches ({v}; {lost} FEATURES lost by the logger)")
+
     def channels(self, log=None):
         """Every channel of the log as a list of dicts (numbers as floats, strings as they are)."""
         out = Path(tempfile.mkdtemp(dir=self.dir))

@@ -33,7 +33,7 @@ def test(build, port):
         distance = math.dist((x, y, z), (0.0, 0.0, -1.0))
         check(distance < 0.02, f"the camera ends {distance * 1000:.1f} mm from the taught pose (< 2 cm)")
         v = s.verify_log()
-        check(v.get("mismatches") == 0 and v.get("unverifiable") == 0, f"verify-log: 0 mismatches ({v})")
+        s.check_log_verifies(v)
 
 
 if __name__ == "__main__":

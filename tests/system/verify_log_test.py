@@ -18,7 +18,7 @@ def test(build, port):
         s.stop()
         v = s.verify_log()
         check(v.get("recomputed", 0) > 20, f"verify-log recomputed {v.get('recomputed')} steps")
-        check(v.get("mismatches") == 0 and v.get("unverifiable") == 0, f"0 mismatches with BFGS ({v})")
+        s.check_log_verifies(v)
 
         # The same run, checked against another law's configuration: every moving twist must differ.
         tampered = s.dir / "tampered.lcmlog"
