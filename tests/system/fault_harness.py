@@ -152,7 +152,7 @@ def first_zero_twist(twists, fault_at, until, status=STATUS_STALE):
     return (after[first]["utime"] - fault_at) / 1e6, after[first]
 
 
-def run_faulty_until_converged(build, port, name, faults, timeout=15):
+def run_faulty_until_converged(build, port, name, faults, timeout=15, gain=2.0):
     """Vision behind a proxy with `faults`: starts everything, waits for convergence, stops, returns the system's
     log, the vision side's log and the proxy's counts."""
     s = FaultSystem(build, port, name, split=True)
@@ -162,7 +162,7 @@ def run_faulty_until_converged(build, port, name, faults, timeout=15):
         s.sim()
         s.proxies(*faults)
         s.vision()
-        s.controller(law="pmj", gain=2.0)
+        s.controller(law="pmj", gain=gain)
         summary = s.converges(timeout=timeout)
         s.stop()
         return summary, s.channels(), s.channels(s.log_a), s.proxy_counts(), s

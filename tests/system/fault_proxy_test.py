@@ -28,7 +28,11 @@ def seqs(features):
 
 
 def test(build, port, case):
-    summary, log, vision_log, counts, s = run_faulty_until_converged(build, port, f"fault_{case}", FAULTS[case])
+    # A loop that sees its images 20-40 ms later has less phase margin: at gain 2, on a loaded machine, it
+    # hovered at 0.46 px RMS without reaching the 0.5 px criterion in 15 s. Gain 1, as for any slower loop.
+    gain = 1.0 if case == "delay" else 2.0
+    summary, log, vision_log, counts, s = run_faulty_until_converged(build, port, f"fault_{case}", FAULTS[case],
+                                                                     gain=gain)
     print(f"     proxy: {counts}")
     sent, sent_at = seqs(vision_log["FEATURES"])
     got, got_at = seqs(log["FEATURES"])
