@@ -107,7 +107,8 @@ class System:
             seqs = sorted({int(f["seq"]) for f in self.channels(log).get("FEATURES", [])})
             lost = sum(b - a - 1 for a, b in zip(seqs, seqs[1:]) if b > a + 1)
         # A lost frame leaves the twists of its ticks unverifiable: about 3 at 100 Hz and 30 frames/s.
-        explained = v.get("unverifiable", 0) <= 10 * lost and lost <= 0.02 * max(1, v.get("recomputed", 0))
+        # Under two busy loops the logger lost up to 6 frames in 105 (multihost); more is not load.
+        explained = v.get("unverifiable", 0) <= 10 * lost and lost <= 0.1 * max(1, v.get("recomputed", 0))
         check(v.get("mismatches") == 0 and v.get("out_of_order", 0) == 0 and explained,
               f"verify-log: 0 mismatches ({v}; {lost} FEATURES lost by the logger)")
 
