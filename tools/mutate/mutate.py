@@ -101,7 +101,10 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--only", help="comma-separated mutation ids (default: all)")
     p.add_argument("--list", action="store_true", help="list the mutations and exit")
-    p.add_argument("--scratch", type=Path, default=ROOT / "build-mutate", help="the scratch copy (default build-mutate/)")
+    # Beside the clone, not in it: a second copy of the sources inside the tree would be read by every
+    # tool that walks the tree.
+    p.add_argument("--scratch", type=Path, default=ROOT.parent / f"{ROOT.name}-mutate",
+                   help="the scratch copy (default: ../<clone>-mutate, beside the clone)")
     p.add_argument("--jobs", type=int, default=2, help="build and test jobs (default 2)")
     p.add_argument("--report", type=Path, help="also write the result table (Markdown) to this file")
     a = p.parse_args()
