@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -85,17 +87,20 @@ std::vector<ViewSample> sample_views(int count, unsigned seed) {
   return views;
 }
 
-TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
-  const auto views = sample_views(60, 2004);
-  Renderer renderer;
-  std::vector<double> corner_error_px, depth_error, reprojection_px, distance, tilt, roll;
+struct Accuracy {
+  std::vector<double> corner_error_px, depth_error, reprojection_px;
+};
+
+// The views rendered with these options, through the vision pipeline, against the projected truth.
+void measure(const std::vector<ViewSample>& views, const RenderOptions& options, Accuracy& out) {
+  Renderer renderer(options);
   for (const ViewSample& v : views) {
     VisionPipeline pipeline(v.scene);
     const ImageFeatures f = pipeline.process(make_frame(renderer.render(v.scene, v.T_world_camera), 0, "render"));
     ASSERT_EQ(f.tags.size(), 1u) << "distance " << v.distance_m << " m, tilt " << v.tilt_rad << " rad, side "
                                  << v.scene.tags[0].side << " m";
     ASSERT_EQ(f.tags[0].id, v.scene.tags[0].id);
-    reprojection_px.push_back(f.tags[0].reprojection_error_px);
+    out.reprojection_px.push_back(f.tags[0].reprojection_error_px);
     const SceneFeatures truth = features_seen_from(v.scene, v.T_world_camera);
     ASSERT_EQ(f.corners.size(), truth.keys.size());
     for (std::size_t i = 0; i < truth.keys.size(); ++i) {
@@ -103,28 +108,83 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
       const Eigen::Vector2d true_px =
           normalised_to_pixel(v.scene.camera.pinhole, truth.features.xy.col(static_cast<Eigen::Index>(i)));
       const double true_depth = truth.features.depth(static_cast<Eigen::Index>(i));
-      corner_error_px.push_back((f.corners[i].pixel() - true_px).norm());
-      depth_error.push_back(std::abs(f.corners[i].z - true_depth) / true_depth);
+      out.corner_error_px.push_back((f.corners[i].pixel() - true_px).norm());
+      out.depth_error.push_back(std::abs(f.corners[i].z - true_depth) / true_depth);
     }
+  }
+}
+
+TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
+  const auto views = sample_views(60, 2004);
+  std::vector<double> distance, tilt, roll;
+  for (const ViewSample& v : views) {
     distance.push_back(v.distance_m);
     tilt.push_back(v.tilt_rad * 180.0 / std::numbers::pi);
     roll.push_back(std::abs(v.roll_rad) * 180.0 / std::numbers::pi);
   }
+  Accuracy a;
+  measure(views, RenderOptions{}, a);
+  if (HasFatalFailure()) return;
   std::printf("%zu views: distance %.2f-%.2f m, tilt %.1f-%.1f deg, |roll| %.1f-%.1f deg\n", views.size(),
               *std::min_element(distance.begin(), distance.end()), max_of(distance),
               *std::min_element(tilt.begin(), tilt.end()), max_of(tilt),
               *std::min_element(roll.begin(), roll.end()), max_of(roll));
   std::printf("corner error: median %.3f px, max %.3f px; depth error: median %.3f %%, max %.3f %%\n",
-              median(corner_error_px), max_of(corner_error_px), 100 * median(depth_error), 100 * max_of(depth_error));
-  std::printf("reprojection error (RMS per tag): median %.3f px, max %.3f px\n", median(reprojection_px),
-              max_of(reprojection_px));
+              median(a.corner_error_px), max_of(a.corner_error_px), 100 * median(a.depth_error),
+              100 * max_of(a.depth_error));
+  std::printf("reprojection error (RMS per tag): median %.3f px, max %.3f px\n", median(a.reprojection_px),
+              max_of(a.reprojection_px));
   // Bounds at 2-3x what these 60 views measure (median 0.062 px, max 0.260 px, depth median 0.032 %,
   // reprojection max 0.183 px): a bias of a tenth of a pixel fails.
-  EXPECT_LE(median(corner_error_px), 0.15);
-  EXPECT_LE(max_of(corner_error_px), 0.6);
-  EXPECT_LE(median(depth_error), 0.001);
+  EXPECT_LE(median(a.corner_error_px), 0.15);
+  EXPECT_LE(max_of(a.corner_error_px), 0.6);
+  EXPECT_LE(median(a.depth_error), 0.001);
   // The pose fits the detected corners as well as they fit the truth.
-  EXPECT_LE(max_of(reprojection_px), 0.4);
+  EXPECT_LE(max_of(a.reprojection_px), 0.4);
+}
+
+// EXPERIMENT (this commit only): every render measured in docs/benchmarks.md on the same 60 views.
+// build/bin/test_vision_accuracy --gtest_also_run_disabled_tests --gtest_filter='*EveryRenderVariant*'
+TEST(VisionAccuracy, DISABLED_EveryRenderVariantOnTheSameViews) {
+  const auto views = sample_views(60, 2004);
+  auto variant = [](PixelFilter filter, int k) {
+    RenderOptions o;
+    o.filter = filter;
+    o.supersampling = k;
+    return o;
+  };
+  std::vector<std::pair<std::string, RenderOptions>> variants;
+  variants.emplace_back("area 1x1 (default)", variant(PixelFilter::area, 1));
+  variants.emplace_back("area 2x2", variant(PixelFilter::area, 2));
+  for (int k : {1, 2, 4, 8}) variants.emplace_back("point " + std::to_string(k) + "x" + std::to_string(k), variant(PixelFilter::point, k));
+  for (int k : {1, 4}) {
+    RenderOptions o = variant(PixelFilter::point, k);
+    o.osmesa_rgba = true;
+    variants.emplace_back("previous target, point " + std::to_string(k) + "x" + std::to_string(k), o);
+  }
+  for (int aniso : {16, 4, 1}) {
+    RenderOptions o = variant(PixelFilter::mipmapped, 1);
+    o.anisotropy = aniso;
+    variants.emplace_back("mipmapped, anisotropy " + std::to_string(aniso), o);
+  }
+  variants.emplace_back("mipmapped 2x2, anisotropy 16", variant(PixelFilter::mipmapped, 2));
+  for (int k : {1, 2}) {
+    RenderOptions o = variant(PixelFilter::point, k);
+    o.msaa_samples = 4;
+    variants.emplace_back("MSAA 4 + sample shading, point " + std::to_string(k) + "x" + std::to_string(k), o);
+  }
+  for (int k : {2, 4}) {
+    RenderOptions o = variant(PixelFilter::point, k);
+    o.tag_box_only = true;
+    variants.emplace_back("tag box only, point " + std::to_string(k) + "x" + std::to_string(k), o);
+  }
+  for (const auto& [name, options] : variants) {
+    Accuracy a;
+    measure(views, options, a);
+    if (HasFatalFailure()) return;
+    std::printf("%-45s corner error median %.3f px, max %.3f px; reprojection max %.3f px\n", name.c_str(),
+                median(a.corner_error_px), max_of(a.corner_error_px), max_of(a.reprojection_px));
+  }
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 #include "esm/renderer.hpp"
 
+// The GL 2.0-4.5 entry points (framebuffers, shaders) are exported by libOSMesa itself.
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -11,12 +14,29 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "tag_bitmap.hpp"
 
 namespace esm {
+
+std::string_view describe(PixelFilter filter) {
+  switch (filter) {
+    case PixelFilter::area: return "area";
+    case PixelFilter::point: return "point";
+    case PixelFilter::mipmapped: return "mipmapped";
+  }
+  return "unknown";
+}
+
+PixelFilter parse_pixel_filter(std::string_view name) {
+  for (PixelFilter f : {PixelFilter::area, PixelFilter::point, PixelFilter::mipmapped}) {
+    if (describe(f) == name) return f;
+  }
+  throw std::invalid_argument("render: unknown pixel filter '" + std::string(name) + "' (area or point)");
+}
 
 void validate(const RenderOptions& o) {
   auto level = [](double g) { return g >= 0.0 && g <= 255.0; };
@@ -32,26 +52,113 @@ void validate(const RenderOptions& o) {
 
 namespace {
 
-// Maps camera-frame points to GL clip coordinates so that, in an image of width x height read top row
-// first (OSMESA_Y_UP = 0), a point lands on the pixel camera.hpp gives it. GL puts pixel i's centre at
-// window coordinate i + 0.5 and camera.hpp at u = i, hence the half pixel; rows are flipped because
-// window y grows upwards.
+// Maps camera-frame points to GL clip coordinates so that a point lands on the pixel camera.hpp gives
+// it. GL puts pixel i's centre at window coordinate i + 0.5 and camera.hpp at u = i, hence the half
+// pixel. glReadPixels returns the bottom window row first, so image row v is window row v (rows
+// grow downwards in the image and upwards in the window: the image reads right way up). The OSMesa
+// buffer read top row first (OSMESA_Y_UP = 0) needs the rows flipped instead (top_down).
 Eigen::Matrix4d gl_projection(double fx, double fy, double cx, double cy, int width, int height, double n,
-                              double f) {
+                              double f, bool top_down) {
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
   P(0, 0) = 2.0 * fx / width;
   P(0, 2) = 2.0 * (cx + 0.5) / width - 1.0;
-  P(1, 1) = -2.0 * fy / height;
-  P(1, 2) = 1.0 - 2.0 * (cy + 0.5) / height;
+  P(1, 1) = 2.0 * fy / height;
+  P(1, 2) = 2.0 * (cy + 0.5) / height - 1.0;
+  if (top_down) {
+    P(1, 1) = -P(1, 1);
+    P(1, 2) = -P(1, 2);
+  }
   P(2, 2) = (f + n) / (f - n);
   P(2, 3) = -2.0 * f * n / (f - n);
   P(3, 2) = 1.0;
   return P;
 }
 
+// One texel per cell of the tag's bitmap, white border included, inside a margin of transparent
+// texels, premultiplied (grey x alpha, alpha): the quad's own edge lies in the transparent margin, so
+// every edge the detector sees, the white border's outer edge included, is filtered in the shader.
+constexpr const char* kFragmentShader = R"(
+uniform sampler2D tag;
+void main() {
+  vec2 size = vec2(textureSize(tag, 0));
+  vec2 texel = gl_TexCoord[0].xy * size;  // cell i of the texture spans [i, i + 1)
+#if defined(AREA)
+  // Over the pixel's square, texel = centre + s dx + t dy with s, t uniform in [-1/2, 1/2]. Along one
+  // axis, the share of the pixel past the cell edge nearest its centre, a distance d away, is
+  // P(s a + t c > d): a sum of two uniform variables of widths p = max(|a|, |c|) >= q = min(|a|, |c|),
+  // whose density is a trapezoid. The share that reaches more than |d| past the centre on one side
+  // (tail) is quadratic over the trapezoid's slope (width q) and linear over its flat top.
+  vec2 dx = dFdx(texel), dy = dFdy(texel);
+  vec2 p = max(max(abs(dx), abs(dy)), 1e-4);
+  vec2 q = max(min(abs(dx), abs(dy)), 1e-4);
+  vec2 edge = floor(texel + 0.5);
+  vec2 d = edge - texel;
+  vec2 outer = 0.5 * (p + q) - abs(d);
+  vec2 slope = min(max(outer, 0.0), q);
+  vec2 tail = (slope * slope / (2.0 * q) + max(outer - q, 0.0)) / p;
+  vec2 beyond = mix(1.0 - tail, tail, step(0.0, d));
+  // Linear interpolation between the cells on either side of each edge, weighted by those shares: the
+  // pixel's mean over a cell edge, and over a corner the product of the two axes' shares.
+  gl_FragColor = texture2D(tag, (edge - 0.5 + beyond) / size).rrra;
+#elif defined(POINT)
+  gl_FragColor = texelFetch(tag, clamp(ivec2(texel), ivec2(0), ivec2(size) - 1), 0).rrra;
+#else
+  gl_FragColor = texture2D(tag, gl_TexCoord[0].xy).rrra;
+#endif
+}
+)";
+
 struct Texture {
   GLuint name = 0;
-  double half_extent_per_side = 0.0;  // half the bitmap's width, per metre of black square
+  double half_extent_per_side = 0.0;  // half the texture's width, per metre of black square
+};
+
+GLuint compile_program(const char* define) {
+  const std::string source = std::string("#version 130\n#define ") + define + "\n" + kFragmentShader;
+  const char* text = source.c_str();
+  const GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("render: fragment shader: ") + log);
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, shader);
+  glLinkProgram(program);
+  glDeleteShader(shader);
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("render: the fragment shader does not link");
+  return program;
+}
+
+// A framebuffer with one 8-bit grey colour buffer (multisampled if samples > 0) and no depth buffer.
+struct Target {
+  GLuint framebuffer = 0, colour = 0;
+  void make(int width, int height, int samples) {
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glGenRenderbuffers(1, &colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour);
+    if (samples > 0) {
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_R8, width, height);
+    } else {
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, width, height);
+    }
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("render: framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
+                               " incomplete");
+    }
+  }
+  void release() {
+    if (framebuffer) glDeleteFramebuffers(1, &framebuffer);
+    if (colour) glDeleteRenderbuffers(1, &colour);
+    framebuffer = colour = 0;
+  }
 };
 
 }  // namespace
@@ -59,9 +166,11 @@ struct Texture {
 struct Renderer::Impl {
   RenderOptions options;
   OSMesaContext context = nullptr;
-  std::vector<unsigned char> buffer;
-  int buffer_width = 0;
-  int buffer_height = 0;
+  std::vector<unsigned char> buffer;  // OSMesa's own buffer: 1x1, since drawing goes to the target
+  int buffer_width = 0, buffer_height = 0;
+  Target target, multisampled;
+  int target_width = 0, target_height = 0;
+  GLuint program = 0;
   std::map<std::pair<std::string, int>, Texture> textures;
   // The distortion remap, for the camera it was made for (see distortion_map).
   struct DistortionMap {
@@ -74,8 +183,15 @@ struct Renderer::Impl {
 
   explicit Impl(const RenderOptions& o) : options(o), rng(o.noise_seed) {
     validate(options);
-    context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    context = OSMesaCreateContextExt(OSMESA_RGBA, options.osmesa_rgba ? 24 : 0, 0, 0, nullptr);
     if (!context) throw std::runtime_error("render: OSMesaCreateContextExt failed");
+    if (!options.osmesa_rgba) {
+      make_current(1, 1);
+      const char* define = options.filter == PixelFilter::area    ? "AREA"
+                           : options.filter == PixelFilter::point ? "POINT"
+                                                                  : "MIPMAPPED";
+      program = compile_program(define);
+    }
   }
 
   ~Impl() {
@@ -95,6 +211,18 @@ struct Renderer::Impl {
     OSMesaPixelStore(OSMESA_Y_UP, 0);
   }
 
+  void bind_target(int width, int height) {
+    if (width != target_width || height != target_height) {
+      target.release();
+      multisampled.release();
+      target.make(width, height, 0);
+      if (options.msaa_samples > 0) multisampled.make(width, height, options.msaa_samples);
+      target_width = width;
+      target_height = height;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, options.msaa_samples > 0 ? multisampled.framebuffer : target.framebuffer);
+  }
+
   const Texture& texture(const Tag& tag) {
     const auto key = std::make_pair(tag.family, tag.id);
     if (auto it = textures.find(key); it != textures.end()) return it->second;
@@ -102,18 +230,41 @@ struct Renderer::Impl {
     cv::Mat levels;
     bitmap.pixels.convertTo(levels, CV_8U, (options.white - options.black) / 255.0, options.black);
     Texture t;
-    t.half_extent_per_side = 0.5 * bitmap.total_width / bitmap.width_at_border;
     glGenTextures(1, &t.name);
     glBindTexture(GL_TEXTURE_2D, t.name);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(levels.step1()));
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, levels.cols, levels.rows, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
-                 levels.data);
-    // Nearest texels keep the cell edges sharp; the supersampling does the anti-aliasing.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    if (options.osmesa_rgba) {
+      t.half_extent_per_side = 0.5 * bitmap.total_width / bitmap.width_at_border;
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(levels.step1()));
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, levels.cols, levels.rows, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
+                   levels.data);
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      return textures.emplace(key, t).first->second;
+    }
+    const bool mipmapped = options.filter == PixelFilter::mipmapped;
+    const int n = mipmapped ? options.texels_per_cell : 1;
+    if (n > 1) cv::resize(levels, levels, cv::Size(), n, n, cv::INTER_NEAREST);
+    const int margin = n;  // one cell
+    const int width = levels.cols + 2 * margin;
+    t.half_extent_per_side = 0.5 * (bitmap.total_width + 2.0) / bitmap.width_at_border;
+    cv::Mat premultiplied(width, width, CV_8UC2, cv::Scalar(0, 0));
+    cv::Mat opaque;
+    cv::merge(std::vector<cv::Mat>{levels, cv::Mat(levels.size(), CV_8U, cv::Scalar(255))}, opaque);
+    opaque.copyTo(premultiplied(cv::Rect(margin, margin, levels.cols, levels.rows)));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, width, width, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE,
+                 premultiplied.data);
+    if (mipmapped) {
+      glGenerateMipmap(GL_TEXTURE_2D);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(options.anisotropy));
+    } else {
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     return textures.emplace(key, t).first->second;
   }
 
@@ -122,25 +273,47 @@ struct Renderer::Impl {
     // the supersampled camera is (k fx, k cx + (k - 1) / 2), and likewise for y.
     const double offset = 0.5 * (k - 1);
     const Eigen::Matrix4d P = gl_projection(k * c.fx, k * c.fy, k * c.cx + offset, k * c.cy + offset, k * c.width,
-                                            k * c.height, options.near_m, options.far_m);
+                                            k * c.height, options.near_m, options.far_m, options.osmesa_rgba);
     glViewport(0, 0, k * c.width, k * c.height);
     const float g = static_cast<float>(options.background / 255.0);
     glClearColor(g, g, g, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glEnable(GL_TEXTURE_2D);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    if (options.osmesa_rgba) {
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glEnable(GL_DEPTH_TEST);
+      glEnable(GL_TEXTURE_2D);
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    } else {
+      glClear(GL_COLOR_BUFFER_BIT);
+      // EXPERIMENT: llvmpipe filters mipmaps faster in fixed function than in a shader (measured).
+      if (options.filter == PixelFilter::mipmapped) {
+        glEnable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+      } else {
+        glUseProgram(program);
+      }
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied grey over what lies behind
+      if (options.msaa_samples > 0) {
+        glEnable(GL_MULTISAMPLE);
+        glEnable(GL_SAMPLE_SHADING);
+        glMinSampleShading(1.0f);
+      }
+    }
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(P.data());
     glMatrixMode(GL_MODELVIEW);
     const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
-    for (const Tag& tag : scene.tags) {
-      const Texture& t = texture(tag);
-      const Eigen::Matrix4d M = (T_camera_world * tag.T_world_tag).matrix();
+    // Far to near, so that blending draws a nearer tag over a farther one without a depth buffer.
+    std::vector<std::pair<double, const Tag*>> order;
+    for (const Tag& tag : scene.tags) order.emplace_back((T_camera_world * tag.T_world_tag).translation().z(), &tag);
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [depth, tag] : order) {
+      const Texture& t = texture(*tag);
+      const Eigen::Matrix4d M = (T_camera_world * tag->T_world_tag).matrix();
       glLoadMatrixd(M.data());
       glBindTexture(GL_TEXTURE_2D, t.name);
-      const double h = t.half_extent_per_side * tag.side;
+      const double h = t.half_extent_per_side * tag->side;
       // Texture row 0 is the bitmap's top row, at tag y = -h: the tag frame's x, y are the bitmap's.
       glBegin(GL_QUADS);
       glTexCoord2d(0, 0), glVertex3d(-h, -h, 0);
@@ -149,7 +322,6 @@ struct Renderer::Impl {
       glTexCoord2d(0, 1), glVertex3d(-h, h, 0);
       glEnd();
     }
-    glFinish();
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
       throw std::runtime_error("render: GL error " + std::to_string(error));
     }
@@ -167,10 +339,9 @@ struct Renderer::Impl {
   // ideal view is rendered at the same k samples per pixel and widened, since under barrel distortion
   // the distorted image's corners see rays outside the undistorted image. The samples are then
   // averaged as in the ideal render, so edges keep their coverage-weighted grey levels.
-  const DistortionMap& distortion_map(const CameraCalibration& camera) {
+  const DistortionMap& distortion_map(const CameraCalibration& camera, int k) {
     if (!distortion.x.empty() && same_camera(distortion.camera, camera)) return distortion;
     const PinholeCamera& c = camera.pinhole;
-    const int k = options.supersampling;
     // The rays through a grid of whole pixels from -1 to width (and height), then interpolated to the
     // samples: the map is smooth, so bilinear interpolation over one pixel errs by ~1e-4 px, and it
     // costs 1/k^2 of the undistortions.
@@ -224,14 +395,54 @@ struct Renderer::Impl {
   }
 
   // The k x k samples per pixel of the view from camera c, as 8-bit grey.
-  cv::Mat draw_samples(const PinholeCamera& c, const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
-    const int k = options.supersampling;
-    make_current(k * c.width, k * c.height);
+  cv::Mat draw_samples(const PinholeCamera& c, const Scene& scene, const Eigen::Isometry3d& T_world_camera, int k) {
+    const int width = k * c.width, height = k * c.height;
+    cv::Mat grey(height, width, CV_8UC1);
+    if (options.osmesa_rgba) {
+      make_current(width, height);
+      draw(c, scene, T_world_camera, k);
+      glFinish();
+      cv::extractChannel(cv::Mat(height, width, CV_8UC4, buffer.data()), grey, 0);
+      return grey;
+    }
+    make_current(1, 1);  // another Renderer's context may be current
+    bind_target(width, height);
     draw(c, scene, T_world_camera, k);
-    const cv::Mat rgba(k * c.height, k * c.width, CV_8UC4, buffer.data());
-    cv::Mat grey;
-    cv::extractChannel(rgba, grey, 0);
+    if (options.msaa_samples > 0) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled.framebuffer);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+      glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RED, GL_UNSIGNED_BYTE, grey.data);
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+      throw std::runtime_error("render: GL error " + std::to_string(error) + " reading the image");
+    }
     return grey;
+  }
+
+  // EXPERIMENT: the pixels that the tags' quads can touch, with a 2 px margin; all if any is behind.
+  cv::Rect tag_box(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
+    const PinholeCamera& c = scene.camera.pinhole;
+    const cv::Rect all(0, 0, c.width, c.height);
+    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+    for (const Tag& tag : scene.tags) {
+      const double h = texture(tag).half_extent_per_side * tag.side;
+      for (int i = 0; i < 4; ++i) {
+        const Eigen::Vector3d q = T_camera_world * tag.T_world_tag * Eigen::Vector3d(i & 1 ? h : -h, i & 2 ? h : -h, 0);
+        if (q.z() <= options.near_m) return all;
+        const double u = c.fx * q.x() / q.z() + c.cx, v = c.fy * q.y() / q.z() + c.cy;
+        x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, v), y1 = std::max(y1, v);
+      }
+    }
+    if (!(x1 > x0)) return {};
+    const cv::Rect box(cv::Point(static_cast<int>(std::floor(std::max(-1.0, x0))) - 2,
+                                 static_cast<int>(std::floor(std::max(-1.0, y0))) - 2),
+                       cv::Point(static_cast<int>(std::ceil(std::min(c.width + 1.0, x1))) + 3,
+                                 static_cast<int>(std::ceil(std::min(c.height + 1.0, y1))) + 3));
+    return box & all;
   }
 
   cv::Mat render(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
@@ -240,14 +451,27 @@ struct Renderer::Impl {
     const bool distort = options.distort && scene.camera.has_distortion();
     cv::Mat image;
     if (distort) {
-      const DistortionMap& map = distortion_map(scene.camera);
+      // The remap interpolates the ideal view linearly, which widens an area-filtered edge by up to a
+      // sample: at twice the samples per axis, by half a pixel less.
+      const int k = options.filter == PixelFilter::area ? 2 * options.supersampling : options.supersampling;
+      const DistortionMap& map = distortion_map(scene.camera, k);
       cv::Mat ideal, samples;
-      draw_samples(map.ideal, scene, T_world_camera).convertTo(ideal, CV_32F);
+      draw_samples(map.ideal, scene, T_world_camera, k).convertTo(ideal, CV_32F);
       cv::remap(ideal, samples, map.x, map.y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(options.background));
       cv::resize(samples, image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
+    } else if (options.tag_box_only) {
+      image = cv::Mat(c.height, c.width, CV_8U, cv::Scalar(options.background));
+      const cv::Rect box = tag_box(scene, T_world_camera);
+      if (!box.empty()) {
+        const PinholeCamera part{c.fx, c.fy, c.cx - box.x, c.cy - box.y, box.width, box.height};
+        cv::resize(draw_samples(part, scene, T_world_camera, options.supersampling), image(box), box.size(), 0, 0, cv::INTER_AREA);
+      }
+      if (options.blur_sigma == 0.0 && options.noise_sigma == 0.0) return image;
+      image.convertTo(image, CV_32F);
     } else {
       // INTER_AREA with an integer factor is the box filter that averages each pixel's samples.
-      cv::resize(draw_samples(c, scene, T_world_camera), image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
+      image = draw_samples(c, scene, T_world_camera, options.supersampling);
+      if (options.supersampling > 1) cv::resize(image, image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
       if (options.blur_sigma == 0.0 && options.noise_sigma == 0.0) return image;
       image.convertTo(image, CV_32F);
     }

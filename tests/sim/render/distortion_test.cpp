@@ -61,17 +61,16 @@ CameraCalibration camera_with(std::vector<double> distortion) {
   return camera;
 }
 
-// The reference: k x k samples per pixel at the positions the renderer uses, each the grey level of
-// the tag its ray meets first (or the background). Counts the samples whose ray does not reproject
-// onto the sample within 1e-3 px.
+// The reference: k x k samples per pixel spread evenly over its square, each the grey level of the
+// tag its ray meets first (or the background), averaged. Counts the samples whose ray does not
+// reproject onto the sample within 1e-3 px.
 struct Reference {
   cv::Mat image;
   int bad_rays = 0;
 };
 
-Reference raycast(const Scene& scene, const Eigen::Isometry3d& T_world_camera, const RenderOptions& o) {
+Reference raycast(const Scene& scene, const Eigen::Isometry3d& T_world_camera, const RenderOptions& o, int k) {
   const PinholeCamera& c = scene.camera.pinhole;
-  const int k = o.supersampling;
   std::vector<cv::Point2d> samples;
   samples.reserve(static_cast<std::size_t>(c.width) * c.height * k * k);
   for (int v = 0; v < c.height; ++v) {
@@ -221,7 +220,7 @@ void expect_rendering_follows_opencv(const CameraCalibration& camera, const char
   options.distort = true;
   Renderer renderer(options);
   const cv::Mat rendered = renderer.render(scene, camera_facing_wall());
-  const Reference reference = raycast(scene, camera_facing_wall(), options);
+  const Reference reference = raycast(scene, camera_facing_wall(), options, 4);  // 16 samples per pixel
   EXPECT_EQ(reference.bad_rays, 0) << "OpenCV's undistortion did not converge for some reference rays";
   // 80 x 80 blocks over the whole image, its four corners included.
   double worst_shift = 0.0, worst_rms = 0.0;
@@ -254,11 +253,11 @@ void expect_rendering_follows_opencv(const CameraCalibration& camera, const char
   // Every tag the reference shows whole, the render shows too, image corners included.
   EXPECT_GE(in_render.size() + 8, in_reference.size());
   EXPECT_GT(near_image_corners.count, 16u);
-  // Measured: shifts up to 0.048 px, where the renderer's k x k samples of the undistorted view and the
-  // reference's samples of the distorted one quantise an edge differently; RMS differences up to 5.9
-  // grey levels. Before the fix the image corners were background (RMS 61 grey levels).
+  // Measured: shifts up to 0.046 px and RMS differences up to 7.5 grey levels, mostly the reference's
+  // own 16 samples per pixel (against 64, once: 0.014 px and 5.4 grey levels; 64 cost 13 s per test).
+  // Before the fix the image corners were background (RMS 61 grey levels).
   EXPECT_LT(worst_shift, 0.1);
-  EXPECT_LT(worst_rms, 12.0);
+  EXPECT_LT(worst_rms, 15.0);
   // The detector on curved edges: measured RMS 0.14-0.18 px against the reference and the projection.
   EXPECT_LT(against_reference.rms, 0.35);
   EXPECT_LT(against_projection.rms, 0.35);

@@ -2,11 +2,14 @@
 // Renders a scene's AprilTags, as the scene's camera sees them from a pose, into an 8-bit grey image.
 //
 // The projection is the pinhole model of camera.hpp, exactly: a world point projects where
-// project_to_pixel puts it, with pixel centres at integer coordinates. Each pixel is the mean of
-// supersampling x supersampling samples spread evenly over its square, so an edge's pixel holds the
-// fraction of the pixel it covers, as a real sensor's would. The renderer draws every tag it is given,
-// even an id listed twice, so tests can make the images a real camera could produce.
-// Bitmaps come from AprilTag's own family codes (apriltag_to_image), not from image files.
+// project_to_pixel puts it, with pixel centres at integer coordinates. With the default filter, `area`,
+// each pixel holds the share of its square that each cell of a tag covers, as a real sensor's would:
+// the fragment shader integrates the cell bitmap over the pixel's footprint in closed form (see
+// renderer.cpp), so one sample per pixel gives the coverage that supersampling only approaches.
+// With `point`, each sample shows what its centre sees, and supersampling x supersampling samples
+// spread evenly over the pixel's square are averaged: the brute-force reference (16 samples at 4).
+// The renderer draws every tag it is given, even an id listed twice, so tests can make the images a
+// real camera could produce. Bitmaps come from AprilTag's own family codes (apriltag_to_image).
 //
 // With distort, a point lands where cv::projectPoints puts it with the scene's distortion
 // coefficients: each sample of the distorted image shows what its ray (OpenCV's undistortion of the
@@ -14,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string_view>
 
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
@@ -22,8 +26,22 @@
 
 namespace esm {
 
+// EXPERIMENT (this commit only): `mipmapped` and the knobs marked below are the alternatives measured
+// in docs/benchmarks.md; they go in the next commit.
+enum class PixelFilter { area, point, mipmapped };
+std::string_view describe(PixelFilter filter);
+// "area" or "point"; throws std::invalid_argument otherwise.
+PixelFilter parse_pixel_filter(std::string_view name);
+
 struct RenderOptions {
-  int supersampling = 4;      // samples per pixel along each axis
+  PixelFilter filter = PixelFilter::area;
+  int supersampling = 1;      // samples per pixel along each axis, averaged
+  // EXPERIMENT knobs
+  int texels_per_cell = 16;    // mipmapped
+  int anisotropy = 16;         // mipmapped
+  int msaa_samples = 0;        // point: a multisampled target with per-sample shading
+  bool tag_box_only = false;   // draw the samples over the tags' bounding box only
+  bool osmesa_rgba = false;    // the previous target: the RGBA OSMesa buffer, depth test, fixed function
   double black = 20.0;        // grey level of the tag's black cells
   double white = 235.0;       // grey level of its white cells
   double background = 160.0;  // grey level of the world around the tags
