@@ -8,8 +8,6 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
-#include <string>
-#include <utility>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -134,8 +132,8 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
               100 * max_of(a.depth_error));
   std::printf("reprojection error (RMS per tag): median %.3f px, max %.3f px\n", median(a.reprojection_px),
               max_of(a.reprojection_px));
-  // Bounds at 2-3x what these 60 views measure (median 0.062 px, max 0.260 px, depth median 0.032 %,
-  // reprojection max 0.183 px): a bias of a tenth of a pixel fails.
+  // Bounds at 2-3x what these 60 views measure (median 0.060 px, max 0.219 px, depth median 0.032 %,
+  // reprojection max 0.128 px): a bias of a tenth of a pixel fails.
   EXPECT_LE(median(a.corner_error_px), 0.15);
   EXPECT_LE(max_of(a.corner_error_px), 0.6);
   EXPECT_LE(median(a.depth_error), 0.001);
@@ -143,48 +141,19 @@ TEST(VisionAccuracy, RenderedCornersAreDetectedWithinAFractionOfAPixel) {
   EXPECT_LE(max_of(a.reprojection_px), 0.4);
 }
 
-// EXPERIMENT (this commit only): every render measured in docs/benchmarks.md on the same 60 views.
-// build/bin/test_vision_accuracy --gtest_also_run_disabled_tests --gtest_filter='*EveryRenderVariant*'
-TEST(VisionAccuracy, DISABLED_EveryRenderVariantOnTheSameViews) {
+// The area filter's one sample per pixel against the 16 point samples that were the default before
+// it, on the same views: measured median 0.060 against 0.062 px, max 0.219 against 0.260 px.
+TEST(VisionAccuracy, AreaFilteredCornersAreNoWorseThanSixteenPointSamplesPerPixel) {
   const auto views = sample_views(60, 2004);
-  auto variant = [](PixelFilter filter, int k) {
-    RenderOptions o;
-    o.filter = filter;
-    o.supersampling = k;
-    return o;
-  };
-  std::vector<std::pair<std::string, RenderOptions>> variants;
-  variants.emplace_back("area 1x1 (default)", variant(PixelFilter::area, 1));
-  variants.emplace_back("area 2x2", variant(PixelFilter::area, 2));
-  for (int k : {1, 2, 4, 8}) variants.emplace_back("point " + std::to_string(k) + "x" + std::to_string(k), variant(PixelFilter::point, k));
-  for (int k : {1, 4}) {
-    RenderOptions o = variant(PixelFilter::point, k);
-    o.osmesa_rgba = true;
-    variants.emplace_back("previous target, point " + std::to_string(k) + "x" + std::to_string(k), o);
-  }
-  for (int aniso : {16, 4, 1}) {
-    RenderOptions o = variant(PixelFilter::mipmapped, 1);
-    o.anisotropy = aniso;
-    variants.emplace_back("mipmapped, anisotropy " + std::to_string(aniso), o);
-  }
-  variants.emplace_back("mipmapped 2x2, anisotropy 16", variant(PixelFilter::mipmapped, 2));
-  for (int k : {1, 2}) {
-    RenderOptions o = variant(PixelFilter::point, k);
-    o.msaa_samples = 4;
-    variants.emplace_back("MSAA 4 + sample shading, point " + std::to_string(k) + "x" + std::to_string(k), o);
-  }
-  for (int k : {2, 4}) {
-    RenderOptions o = variant(PixelFilter::point, k);
-    o.tag_box_only = true;
-    variants.emplace_back("tag box only, point " + std::to_string(k) + "x" + std::to_string(k), o);
-  }
-  for (const auto& [name, options] : variants) {
-    Accuracy a;
-    measure(views, options, a);
-    if (HasFatalFailure()) return;
-    std::printf("%-45s corner error median %.3f px, max %.3f px; reprojection max %.3f px\n", name.c_str(),
-                median(a.corner_error_px), max_of(a.corner_error_px), max_of(a.reprojection_px));
-  }
+  RenderOptions sixteen;
+  sixteen.filter = PixelFilter::point;
+  sixteen.supersampling = 4;
+  Accuracy area, reference;
+  measure(views, RenderOptions{}, area);
+  measure(views, sixteen, reference);
+  if (HasFatalFailure()) return;
+  EXPECT_LE(median(area.corner_error_px), 1.05 * median(reference.corner_error_px));
+  EXPECT_LE(max_of(area.corner_error_px), 1.05 * max_of(reference.corner_error_px));
 }
 
 }  // namespace

@@ -97,8 +97,6 @@ void BM_FeaturesOnly(benchmark::State& state) {
   }
 }
 
-}  // namespace
-
 esm::RenderOptions render_options(esm::PixelFilter filter, int k) {
   esm::RenderOptions o;
   o.filter = filter;
@@ -106,42 +104,18 @@ esm::RenderOptions render_options(esm::PixelFilter filter, int k) {
   return o;
 }
 
-esm::RenderOptions with(esm::RenderOptions o, void (*change)(esm::RenderOptions&)) {
-  change(o);
-  return o;
-}
+}  // namespace
 
 // llvmpipe rasterises on worker threads: the CPU column is the whole process's.
 #define ESM_RENDER_BENCHMARK(name, options) \
   BENCHMARK_CAPTURE(BM_Render, name, options)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond)
 
+// The default; the plain render (one point sample per pixel); the reference (16 point samples).
 using esm::PixelFilter;
 ESM_RENDER_BENCHMARK(area_1x1, render_options(PixelFilter::area, 1));
 ESM_RENDER_BENCHMARK(point_1x1, render_options(PixelFilter::point, 1));
 ESM_RENDER_BENCHMARK(point_4x4, render_options(PixelFilter::point, 4));
-// EXPERIMENT (this commit only): the alternatives of docs/benchmarks.md.
-ESM_RENDER_BENCHMARK(area_2x2, render_options(PixelFilter::area, 2));
-ESM_RENDER_BENCHMARK(point_2x2, render_options(PixelFilter::point, 2));
-ESM_RENDER_BENCHMARK(previous_point_1x1,
-                     with(render_options(PixelFilter::point, 1), [](esm::RenderOptions& o) { o.osmesa_rgba = true; }));
-ESM_RENDER_BENCHMARK(previous_point_4x4,
-                     with(render_options(PixelFilter::point, 4), [](esm::RenderOptions& o) { o.osmesa_rgba = true; }));
-ESM_RENDER_BENCHMARK(mipmapped_aniso16, render_options(PixelFilter::mipmapped, 1));
-ESM_RENDER_BENCHMARK(mipmapped_aniso4,
-                     with(render_options(PixelFilter::mipmapped, 1), [](esm::RenderOptions& o) { o.anisotropy = 4; }));
-ESM_RENDER_BENCHMARK(mipmapped_aniso1,
-                     with(render_options(PixelFilter::mipmapped, 1), [](esm::RenderOptions& o) { o.anisotropy = 1; }));
-ESM_RENDER_BENCHMARK(mipmapped_2x2_aniso16, render_options(PixelFilter::mipmapped, 2));
-ESM_RENDER_BENCHMARK(msaa4_point_1x1,
-                     with(render_options(PixelFilter::point, 1), [](esm::RenderOptions& o) { o.msaa_samples = 4; }));
-ESM_RENDER_BENCHMARK(msaa4_point_2x2,
-                     with(render_options(PixelFilter::point, 2), [](esm::RenderOptions& o) { o.msaa_samples = 4; }));
-ESM_RENDER_BENCHMARK(tag_box_point_2x2,
-                     with(render_options(PixelFilter::point, 2), [](esm::RenderOptions& o) { o.tag_box_only = true; }));
-ESM_RENDER_BENCHMARK(tag_box_point_4x4,
-                     with(render_options(PixelFilter::point, 4), [](esm::RenderOptions& o) { o.tag_box_only = true; }));
-ESM_RENDER_BENCHMARK(tag_box_area_1x1,
-                     with(render_options(PixelFilter::area, 1), [](esm::RenderOptions& o) { o.tag_box_only = true; }));
+
 BENCHMARK(BM_RawDetect)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeaturesOnly)->Arg(1)->Unit(benchmark::kMicrosecond);

@@ -26,13 +26,12 @@ std::string_view describe(PixelFilter filter) {
   switch (filter) {
     case PixelFilter::area: return "area";
     case PixelFilter::point: return "point";
-    case PixelFilter::mipmapped: return "mipmapped";
   }
   return "unknown";
 }
 
 PixelFilter parse_pixel_filter(std::string_view name) {
-  for (PixelFilter f : {PixelFilter::area, PixelFilter::point, PixelFilter::mipmapped}) {
+  for (PixelFilter f : {PixelFilter::area, PixelFilter::point}) {
     if (describe(f) == name) return f;
   }
   throw std::invalid_argument("render: unknown pixel filter '" + std::string(name) + "' (area or point)");
@@ -54,20 +53,15 @@ namespace {
 
 // Maps camera-frame points to GL clip coordinates so that a point lands on the pixel camera.hpp gives
 // it. GL puts pixel i's centre at window coordinate i + 0.5 and camera.hpp at u = i, hence the half
-// pixel. glReadPixels returns the bottom window row first, so image row v is window row v (rows
-// grow downwards in the image and upwards in the window: the image reads right way up). The OSMesa
-// buffer read top row first (OSMESA_Y_UP = 0) needs the rows flipped instead (top_down).
+// pixel. Image row v is window row v: glReadPixels returns the bottom window row first, so the image
+// it gives reads top row first, as camera.hpp's does.
 Eigen::Matrix4d gl_projection(double fx, double fy, double cx, double cy, int width, int height, double n,
-                              double f, bool top_down) {
+                              double f) {
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
   P(0, 0) = 2.0 * fx / width;
   P(0, 2) = 2.0 * (cx + 0.5) / width - 1.0;
   P(1, 1) = 2.0 * fy / height;
   P(1, 2) = 2.0 * (cy + 0.5) / height - 1.0;
-  if (top_down) {
-    P(1, 1) = -P(1, 1);
-    P(1, 2) = -P(1, 2);
-  }
   P(2, 2) = (f + n) / (f - n);
   P(2, 3) = -2.0 * f * n / (f - n);
   P(3, 2) = 1.0;
@@ -100,10 +94,8 @@ void main() {
   // Linear interpolation between the cells on either side of each edge, weighted by those shares: the
   // pixel's mean over a cell edge, and over a corner the product of the two axes' shares.
   gl_FragColor = texture2D(tag, (edge - 0.5 + beyond) / size).rrra;
-#elif defined(POINT)
-  gl_FragColor = texelFetch(tag, clamp(ivec2(texel), ivec2(0), ivec2(size) - 1), 0).rrra;
 #else
-  gl_FragColor = texture2D(tag, gl_TexCoord[0].xy).rrra;
+  gl_FragColor = texelFetch(tag, clamp(ivec2(texel), ivec2(0), ivec2(size) - 1), 0).rrra;
 #endif
 }
 )";
@@ -135,29 +127,31 @@ GLuint compile_program(const char* define) {
   return program;
 }
 
-// A framebuffer with one 8-bit grey colour buffer (multisampled if samples > 0) and no depth buffer.
+// What the samples are drawn into: one 8-bit grey colour buffer, read back as it is (an RGBA buffer
+// read back and split into channels cost as much as drawing); no depth buffer (tags are drawn far to
+// near).
 struct Target {
   GLuint framebuffer = 0, colour = 0;
-  void make(int width, int height, int samples) {
+  int width = 0, height = 0;
+  void make(int w, int h) {
+    release();
     glGenFramebuffers(1, &framebuffer);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glGenRenderbuffers(1, &colour);
     glBindRenderbuffer(GL_RENDERBUFFER, colour);
-    if (samples > 0) {
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_R8, width, height);
-    } else {
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, width, height);
-    }
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error("render: framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
-                               " incomplete");
+      throw std::runtime_error("render: framebuffer of " + std::to_string(w) + "x" + std::to_string(h) + " incomplete");
     }
+    width = w;
+    height = h;
   }
   void release() {
     if (framebuffer) glDeleteFramebuffers(1, &framebuffer);
     if (colour) glDeleteRenderbuffers(1, &colour);
     framebuffer = colour = 0;
+    width = height = 0;
   }
 };
 
@@ -166,10 +160,8 @@ struct Target {
 struct Renderer::Impl {
   RenderOptions options;
   OSMesaContext context = nullptr;
-  std::vector<unsigned char> buffer;  // OSMesa's own buffer: 1x1, since drawing goes to the target
-  int buffer_width = 0, buffer_height = 0;
-  Target target, multisampled;
-  int target_width = 0, target_height = 0;
+  unsigned char buffer[4] = {};  // OSMesa's own 1x1 buffer: the samples are drawn into the target
+  Target target;
   GLuint program = 0;
   std::map<std::pair<std::string, int>, Texture> textures;
   // The distortion remap, for the camera it was made for (see distortion_map).
@@ -183,44 +175,21 @@ struct Renderer::Impl {
 
   explicit Impl(const RenderOptions& o) : options(o), rng(o.noise_seed) {
     validate(options);
-    context = OSMesaCreateContextExt(OSMESA_RGBA, options.osmesa_rgba ? 24 : 0, 0, 0, nullptr);
+    context = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
     if (!context) throw std::runtime_error("render: OSMesaCreateContextExt failed");
-    if (!options.osmesa_rgba) {
-      make_current(1, 1);
-      const char* define = options.filter == PixelFilter::area    ? "AREA"
-                           : options.filter == PixelFilter::point ? "POINT"
-                                                                  : "MIPMAPPED";
-      program = compile_program(define);
-    }
+    make_current();
+    program = compile_program(options.filter == PixelFilter::area ? "AREA" : "POINT");
   }
 
   ~Impl() {
     if (context) OSMesaDestroyContext(context);
   }
 
-  void make_current(int width, int height) {
-    if (width != buffer_width || height != buffer_height) {
-      buffer.assign(static_cast<std::size_t>(width) * height * 4, 0);
-      buffer_width = width;
-      buffer_height = height;
+  // Another Renderer's context may be current in this thread.
+  void make_current() {
+    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, 1, 1)) {
+      throw std::runtime_error("render: OSMesaMakeCurrent failed");
     }
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
-      throw std::runtime_error("render: OSMesaMakeCurrent failed for " + std::to_string(width) + "x" +
-                               std::to_string(height));
-    }
-    OSMesaPixelStore(OSMESA_Y_UP, 0);
-  }
-
-  void bind_target(int width, int height) {
-    if (width != target_width || height != target_height) {
-      target.release();
-      multisampled.release();
-      target.make(width, height, 0);
-      if (options.msaa_samples > 0) multisampled.make(width, height, options.msaa_samples);
-      target_width = width;
-      target_height = height;
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, options.msaa_samples > 0 ? multisampled.framebuffer : target.framebuffer);
   }
 
   const Texture& texture(const Tag& tag) {
@@ -235,35 +204,17 @@ struct Renderer::Impl {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    if (options.osmesa_rgba) {
-      t.half_extent_per_side = 0.5 * bitmap.total_width / bitmap.width_at_border;
-      glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(levels.step1()));
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, levels.cols, levels.rows, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
-                   levels.data);
-      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      return textures.emplace(key, t).first->second;
-    }
-    const bool mipmapped = options.filter == PixelFilter::mipmapped;
-    const int n = mipmapped ? options.texels_per_cell : 1;
-    if (n > 1) cv::resize(levels, levels, cv::Size(), n, n, cv::INTER_NEAREST);
-    const int margin = n;  // one cell
-    const int width = levels.cols + 2 * margin;
-    t.half_extent_per_side = 0.5 * (bitmap.total_width + 2.0) / bitmap.width_at_border;
+    // One transparent cell all round (see kFragmentShader). No mipmaps: the area filter needs none
+    // while cells span a pixel, and llvmpipe drew more slowly from a mipmapped texture even at level 0.
+    const int width = bitmap.total_width + 2;
+    t.half_extent_per_side = 0.5 * width / bitmap.width_at_border;
     cv::Mat premultiplied(width, width, CV_8UC2, cv::Scalar(0, 0));
     cv::Mat opaque;
     cv::merge(std::vector<cv::Mat>{levels, cv::Mat(levels.size(), CV_8U, cv::Scalar(255))}, opaque);
-    opaque.copyTo(premultiplied(cv::Rect(margin, margin, levels.cols, levels.rows)));
+    opaque.copyTo(premultiplied(cv::Rect(1, 1, levels.cols, levels.rows)));
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, width, width, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE,
                  premultiplied.data);
-    if (mipmapped) {
-      glGenerateMipmap(GL_TEXTURE_2D);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(options.anisotropy));
-    } else {
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     return textures.emplace(key, t).first->second;
   }
@@ -273,33 +224,15 @@ struct Renderer::Impl {
     // the supersampled camera is (k fx, k cx + (k - 1) / 2), and likewise for y.
     const double offset = 0.5 * (k - 1);
     const Eigen::Matrix4d P = gl_projection(k * c.fx, k * c.fy, k * c.cx + offset, k * c.cy + offset, k * c.width,
-                                            k * c.height, options.near_m, options.far_m, options.osmesa_rgba);
+                                            k * c.height, options.near_m, options.far_m);
     glViewport(0, 0, k * c.width, k * c.height);
     const float g = static_cast<float>(options.background / 255.0);
     glClearColor(g, g, g, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_CULL_FACE);
-    if (options.osmesa_rgba) {
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      glEnable(GL_DEPTH_TEST);
-      glEnable(GL_TEXTURE_2D);
-      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    } else {
-      glClear(GL_COLOR_BUFFER_BIT);
-      // EXPERIMENT: llvmpipe filters mipmaps faster in fixed function than in a shader (measured).
-      if (options.filter == PixelFilter::mipmapped) {
-        glEnable(GL_TEXTURE_2D);
-        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-      } else {
-        glUseProgram(program);
-      }
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied grey over what lies behind
-      if (options.msaa_samples > 0) {
-        glEnable(GL_MULTISAMPLE);
-        glEnable(GL_SAMPLE_SHADING);
-        glMinSampleShading(1.0f);
-      }
-    }
+    glUseProgram(program);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied grey over what lies behind
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(P.data());
     glMatrixMode(GL_MODELVIEW);
@@ -398,51 +331,16 @@ struct Renderer::Impl {
   cv::Mat draw_samples(const PinholeCamera& c, const Scene& scene, const Eigen::Isometry3d& T_world_camera, int k) {
     const int width = k * c.width, height = k * c.height;
     cv::Mat grey(height, width, CV_8UC1);
-    if (options.osmesa_rgba) {
-      make_current(width, height);
-      draw(c, scene, T_world_camera, k);
-      glFinish();
-      cv::extractChannel(cv::Mat(height, width, CV_8UC4, buffer.data()), grey, 0);
-      return grey;
-    }
-    make_current(1, 1);  // another Renderer's context may be current
-    bind_target(width, height);
+    make_current();
+    if (width != target.width || height != target.height) target.make(width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     draw(c, scene, T_world_camera, k);
-    if (options.msaa_samples > 0) {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled.framebuffer);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-      glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
-    }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RED, GL_UNSIGNED_BYTE, grey.data);
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
       throw std::runtime_error("render: GL error " + std::to_string(error) + " reading the image");
     }
     return grey;
-  }
-
-  // EXPERIMENT: the pixels that the tags' quads can touch, with a 2 px margin; all if any is behind.
-  cv::Rect tag_box(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
-    const PinholeCamera& c = scene.camera.pinhole;
-    const cv::Rect all(0, 0, c.width, c.height);
-    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
-    for (const Tag& tag : scene.tags) {
-      const double h = texture(tag).half_extent_per_side * tag.side;
-      for (int i = 0; i < 4; ++i) {
-        const Eigen::Vector3d q = T_camera_world * tag.T_world_tag * Eigen::Vector3d(i & 1 ? h : -h, i & 2 ? h : -h, 0);
-        if (q.z() <= options.near_m) return all;
-        const double u = c.fx * q.x() / q.z() + c.cx, v = c.fy * q.y() / q.z() + c.cy;
-        x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, v), y1 = std::max(y1, v);
-      }
-    }
-    if (!(x1 > x0)) return {};
-    const cv::Rect box(cv::Point(static_cast<int>(std::floor(std::max(-1.0, x0))) - 2,
-                                 static_cast<int>(std::floor(std::max(-1.0, y0))) - 2),
-                       cv::Point(static_cast<int>(std::ceil(std::min(c.width + 1.0, x1))) + 3,
-                                 static_cast<int>(std::ceil(std::min(c.height + 1.0, y1))) + 3));
-    return box & all;
   }
 
   cv::Mat render(const Scene& scene, const Eigen::Isometry3d& T_world_camera) {
@@ -459,15 +357,6 @@ struct Renderer::Impl {
       draw_samples(map.ideal, scene, T_world_camera, k).convertTo(ideal, CV_32F);
       cv::remap(ideal, samples, map.x, map.y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(options.background));
       cv::resize(samples, image, cv::Size(c.width, c.height), 0, 0, cv::INTER_AREA);
-    } else if (options.tag_box_only) {
-      image = cv::Mat(c.height, c.width, CV_8U, cv::Scalar(options.background));
-      const cv::Rect box = tag_box(scene, T_world_camera);
-      if (!box.empty()) {
-        const PinholeCamera part{c.fx, c.fy, c.cx - box.x, c.cy - box.y, box.width, box.height};
-        cv::resize(draw_samples(part, scene, T_world_camera, options.supersampling), image(box), box.size(), 0, 0, cv::INTER_AREA);
-      }
-      if (options.blur_sigma == 0.0 && options.noise_sigma == 0.0) return image;
-      image.convertTo(image, CV_32F);
     } else {
       // INTER_AREA with an integer factor is the box filter that averages each pixel's samples.
       image = draw_samples(c, scene, T_world_camera, options.supersampling);

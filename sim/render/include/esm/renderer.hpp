@@ -2,14 +2,21 @@
 // Renders a scene's AprilTags, as the scene's camera sees them from a pose, into an 8-bit grey image.
 //
 // The projection is the pinhole model of camera.hpp, exactly: a world point projects where
-// project_to_pixel puts it, with pixel centres at integer coordinates. With the default filter, `area`,
-// each pixel holds the share of its square that each cell of a tag covers, as a real sensor's would:
-// the fragment shader integrates the cell bitmap over the pixel's footprint in closed form (see
-// renderer.cpp), so one sample per pixel gives the coverage that supersampling only approaches.
-// With `point`, each sample shows what its centre sees, and supersampling x supersampling samples
-// spread evenly over the pixel's square are averaged: the brute-force reference (16 samples at 4).
-// The renderer draws every tag it is given, even an id listed twice, so tests can make the images a
-// real camera could produce. Bitmaps come from AprilTag's own family codes (apriltag_to_image).
+// project_to_pixel puts it, with pixel centres at integer coordinates. Two pixel filters:
+//  - area (the default): each pixel holds the share of its square that each cell of a tag covers, as
+//    a real sensor's would. The fragment shader integrates the cell bitmap over the pixel's footprint
+//    in closed form (renderer.cpp), so one sample per pixel gives the coverage that supersampling only
+//    approaches: edges within 0.003 px of the projection, at about twice the cost of a point sample
+//    where 4 x 4 point samples cost 16-25 times (docs/benchmarks.md, "Vision"). Exact while a cell
+//    spans at least about a pixel; below that (a tag under 8 px across) a pixel averages only the
+//    cells on either side of its nearest cell edge.
+//  - point: each sample shows what its centre sees. With supersampling k, k x k samples spread evenly
+//    over the pixel's square are averaged: the brute-force reference (the default until the area
+//    filter; tests/vision/renderer_test.cpp compares the two).
+// Tags are drawn far to near (by their centres' depth) over one another, without a depth buffer: tags
+// that intersect are not resolved. The renderer draws every tag it is given, even an id listed twice,
+// so tests can make the images a real camera could produce. Bitmaps come from AprilTag's own family
+// codes (apriltag_to_image), not from image files.
 //
 // With distort, a point lands where cv::projectPoints puts it with the scene's distortion
 // coefficients: each sample of the distorted image shows what its ray (OpenCV's undistortion of the
@@ -26,22 +33,15 @@
 
 namespace esm {
 
-// EXPERIMENT (this commit only): `mipmapped` and the knobs marked below are the alternatives measured
-// in docs/benchmarks.md; they go in the next commit.
-enum class PixelFilter { area, point, mipmapped };
+// How a sample gets its grey level (docs/benchmarks.md, "Vision", for what else was measured).
+enum class PixelFilter { area, point };
 std::string_view describe(PixelFilter filter);
 // "area" or "point"; throws std::invalid_argument otherwise.
 PixelFilter parse_pixel_filter(std::string_view name);
 
 struct RenderOptions {
   PixelFilter filter = PixelFilter::area;
-  int supersampling = 1;      // samples per pixel along each axis, averaged
-  // EXPERIMENT knobs
-  int texels_per_cell = 16;    // mipmapped
-  int anisotropy = 16;         // mipmapped
-  int msaa_samples = 0;        // point: a multisampled target with per-sample shading
-  bool tag_box_only = false;   // draw the samples over the tags' bounding box only
-  bool osmesa_rgba = false;    // the previous target: the RGBA OSMesa buffer, depth test, fixed function
+  int supersampling = 1;      // samples per pixel along each axis, averaged: 1-8
   double black = 20.0;        // grey level of the tag's black cells
   double white = 235.0;       // grey level of its white cells
   double background = 160.0;  // grey level of the world around the tags
