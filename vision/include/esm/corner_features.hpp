@@ -56,8 +56,8 @@ struct ImageFeatures {
   const FeaturePoint* find(const CornerKey& key) const;
 };
 
-// The features of these detections. Pose: cv::solvePnP with SOLVEPNP_IPPE_SQUARE on the undistorted
-// corners, refined by Gauss-Newton on the reprojection error. An id detected twice is dropped altogether, since which
+// The features of these detections. Pose: from the homography of the undistorted corners, refined by
+// Gauss-Newton on the reprojection error. An id detected twice is dropped altogether, since which
 // one is the tag is unknowable.
 ImageFeatures corner_features(const std::vector<TagDetection>& detections, const TagSizes& sizes,
                               const CameraCalibration& camera);
