@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "esm/data_files.hpp"
 #include "esm/renderer.hpp"
@@ -92,8 +93,25 @@ void BM_Detect(benchmark::State& state) {
   state.counters["megapixels"] = width * height_for(width) * 1e-6;
 }
 
+// What the pipeline adds to the detector, alone and without its noise: corner_features on the
+// detections of the same frame (arguments: width, tags).
+void BM_CornerFeatures(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0)), tags = static_cast<int>(state.range(1));
+  const Cell& c = cell(width, tags);
+  const std::vector<esm::TagDetection> detections = esm::AprilTagDetector().detect(c.frame);
+  const esm::TagSizes sizes = esm::tag_sizes(c.scene, "tag36h11");
+  for (auto _ : state) {
+    esm::ImageFeatures features = esm::corner_features(detections, sizes, c.scene.camera);
+    benchmark::DoNotOptimize(features.corners.data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_CornerFeatures)
+    ->ArgsProduct({{640, 1280, 1920}, {1, 4, 16}})
+    ->ArgNames({"width", "tags"})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Detect)
     ->ArgsProduct({{640, 1280, 1920}, {1, 4, 16}, {1, 2}, {0, 1}})
     ->ArgNames({"width", "tags", "threads", "pipeline"})
