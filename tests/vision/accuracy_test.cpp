@@ -12,6 +12,7 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "esm/apriltag_detector.hpp"
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
 #include "esm/vision_pipeline.hpp"
@@ -154,6 +155,61 @@ TEST(VisionAccuracy, AreaFilteredCornersAreNoWorseThanSixteenPointSamplesPerPixe
   if (HasFatalFailure()) return;
   EXPECT_LE(median(area.corner_error_px), 1.05 * median(reference.corner_error_px));
   EXPECT_LE(max_of(area.corner_error_px), 1.05 * max_of(reference.corner_error_px));
+}
+
+// At the teach-by-showing goal (tests/system/teach_test.py: one 0.2 m tag, 1 m away), the camera moved
+// by d along x and turned by -d rad about y keeps the tag centred: the weak direction, where the true
+// corners move by 0.017 px per mm (their 8-vector). With the area filter the detected corners follow,
+// at 0.49-0.66 of the true motion over 0.5-15 mm either way (measured), so a servo's one equilibrium
+// is the pose it was taught (docs/vision-accuracy.md). 16 point samples per pixel give the same image
+// over all of it (printed).
+TEST(VisionAccuracy, DetectedCornersFollowTheWeakDirectionWithoutADeadZone) {
+  Scene scene;
+  scene.tags = {Tag{"tag36h11", 0, 0.2, Eigen::Isometry3d::Identity()}};
+  auto camera_at = [](double d) {
+    Vector6d v;
+    v << d, 0.0, -1.0, 0.0, -d, 0.0;
+    return pose_from_vector(v);
+  };
+  using Corners = Eigen::Matrix<double, 8, 1>;
+  auto truth = [&](double d) {
+    const SceneFeatures f = features_seen_from(scene, camera_at(d));
+    Corners c;
+    for (int k = 0; k < 4; ++k) c.segment<2>(2 * k) = normalised_to_pixel(scene.camera.pinhole, f.features.xy.col(k));
+    return c;
+  };
+  AprilTagDetector detector;
+  auto detected = [&](Renderer& renderer, double d) {
+    const std::vector<TagDetection> found = detector.detect(renderer.render(scene, camera_at(d)));
+    Corners c = Corners::Constant(NAN);
+    if (found.size() == 1) {
+      for (int k = 0; k < 4; ++k) c.segment<2>(2 * k) = found[0].corners_px[k];
+    }
+    return c;
+  };
+  const Corners weak = (truth(0.01) - truth(-0.01)).normalized();
+  RenderOptions sixteen;
+  sixteen.filter = PixelFilter::point;
+  sixteen.supersampling = 4;
+  Renderer area, reference(sixteen);
+  const Corners area_at_goal = detected(area, 0.0), reference_at_goal = detected(reference, 0.0);
+  double lowest = INFINITY, highest = 0.0;
+  int reference_moves = 0;
+  for (double sign : {1.0, -1.0}) {
+    double previous = 0.0;
+    for (int step = 1; step <= 30; ++step) {
+      const double d = sign * 0.0005 * step;
+      const double seen = sign * weak.dot(detected(area, d) - area_at_goal);
+      const double ratio = seen / (sign * weak.dot(truth(d) - truth(0.0)));
+      EXPECT_GT(seen, previous) << "the detected corners stood still or went back at " << d * 1000 << " mm";
+      EXPECT_GT(ratio, 0.25) << d * 1000 << " mm";
+      lowest = std::min(lowest, ratio), highest = std::max(highest, ratio);
+      previous = seen;
+      if (weak.dot(detected(reference, d) - reference_at_goal) != 0.0) ++reference_moves;
+    }
+  }
+  std::printf("weak direction, 0.5-15 mm either way: area filter sees %.2f-%.2f of the corners' motion; "
+              "16 point samples per pixel see any at %d of 60 poses\n", lowest, highest, reference_moves);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// The vision pipeline's budget: it should cost at most 1.15x raw apriltag_detector_detect on the same
-// frames, i.e. features, undistortion and pose must be cheap next to detection.
+// The vision stage's costs at 640x480 on the default scene: the render, and the pipeline against raw
+// apriltag_detector_detect on the same frames (the budget: at most 1.05x, i.e. features, undistortion
+// and pose cheap next to detection; detection_scaling.cpp takes it to more pixels and tags).
 // BM_Render's name says its pixel filter and samples; the others' argument is quad_decimate.
 
 #include <benchmark/benchmark.h>
