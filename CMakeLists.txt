@@ -28,6 +28,10 @@ if(ESM_SANITIZE)
   # UBSan without it, run the same program correctly.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-fno-sanitize=vptr)
+    # GCC's manual (Instrumentation Options): "sanitizers tend to increase the rate of false positive
+    # warnings, most notably those around -Wmaybe-uninitialized". Under ASan, GCC 12 reports one inside
+    # libstdc++'s <regex> (std::function in _NFA::_M_insert_subexpr_*), which GoogleTest includes.
+    add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
 

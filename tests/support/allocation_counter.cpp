@@ -12,8 +12,11 @@ void count() { allocations.fetch_add(1, std::memory_order_relaxed); }
 
 #if defined(__SANITIZE_ADDRESS__)
 // ASan owns malloc, and a replacement that calls __libc_malloc faults before ASan's shadow memory
-// exists; its allocator reports every allocation (malloc and new alike) to a hook instead.
-#include <sanitizer/allocator_interface.h>
+// exists; its allocator reports every allocation (malloc and new alike) to a hook instead. GCC ships
+// no sanitizer/allocator_interface.h, so the hook's declaration (libasan exports it, as clang's does)
+// is written here.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                          void (*free_hook)(const volatile void*));
 
 namespace {
 void on_malloc(const volatile void*, std::size_t) { count(); }

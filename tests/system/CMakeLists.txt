@@ -3,8 +3,11 @@
 # and tests/sim.)
 add_executable(esm-log-tamper-config tamper_config.cpp)
 target_link_libraries(esm-log-tamper-config PRIVATE esm_lcmtypes esm_warnings)
-# A test helper, not a user tool: kept out of bin/.
-set_target_properties(esm-log-tamper-config PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_executable(esm-test-forge-features forge_features.cpp)
+target_link_libraries(esm-test-forge-features PRIVATE esm_messages esm_common esm_warnings)
+# Test helpers, not user tools: kept out of bin/.
+set_target_properties(esm-log-tamper-config esm-test-forge-features PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(system_tests
@@ -43,6 +46,7 @@ set(fault_tests
   fault_process_test stop_controller 7882
   fault_process_test stop_sim 7883
   fault_flood_test flood 7884
+  fault_flood_test forged 7888
   fault_two_systems_test two_systems 7886)
 while(fault_tests)
   list(POP_FRONT fault_tests name case port)

@@ -136,6 +136,31 @@ def safe_stop(poses, fault_at, until, trigger_s, stop_began=None):
 
 
 STATUS_STALE = 4  # twist_t
+STATUS_TWO_SENDERS = 12  # twist_t
+# From the frame that is the second evidence of two senders: its delivery to the controller and a
+# tick (the logger hears a frame up to 21 ms before the controller does on a loaded machine).
+DETECT_S = 0.05
+
+HISTORY, WINDOW_US = 16, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
+
+
+def evidence_of_two_senders(frames):
+    """The arrival times of the frames NewFrameFilter counts as evidence of a second sender, by its rule:
+    a frame that contradicts one of the last HISTORY frames heard (the same seq with another utime, or
+    seq and utime strictly opposite ways); a first evidence, not within WINDOW_US of another, forgets
+    the history (perhaps a restart)."""
+    found, history, newest = [], [], None
+    for log_utime, seq, utime in frames:
+        if newest == (seq, utime):
+            continue
+        if any((s == seq and u != utime) or (seq > s and utime < u) or (seq < s and utime > u) for s, u in history):
+            if not (found and log_utime - found[-1] < WINDOW_US):
+                history = []
+            found.append(log_utime)
+        history = (history + [(seq, utime)])[-HISTORY:]
+        if newest is None or (utime > newest[1] and seq != newest[0]):
+            newest = (seq, utime)
+    return found
 
 
 def first_zero_twist(twists, fault_at, until, status=STATUS_STALE):

@@ -6,16 +6,13 @@ rest and stay at rest while both systems run; the sims say on stderr, at most ab
 whose twists they refuse. Once the second system is stopped, the first recovers and converges."""
 import time
 
-from fault_harness import FaultSystem, main_with_case, path, safe_stop, stderr_of, moving_pose
+from fault_harness import (DETECT_S, STATUS_TWO_SENDERS, FaultSystem, evidence_of_two_senders, main_with_case,
+                           moving_pose, path, safe_stop, stderr_of)
 from system_harness import check
 
-STATUS_TWO_SENDERS = 12  # twist_t
 STATE_FAULT = 4          # controller_status_t
 SECOND_START = "-0.1,0.05,-1.2,0,0,-1.0"
 OVERLAP_S = 2.5          # how long both systems run (the second needs about 0.8 s to publish its first frame)
-# From the frame that is the second evidence of two senders: its delivery to the controller and a
-# tick (the logger hears a frame up to 21 ms before the controller does on a loaded machine).
-DETECT_S = 0.05
 
 
 def split_poses(poses, split_at):
@@ -28,28 +25,6 @@ def split_poses(poses, split_at):
         elif not second or 0 < p["seq"] - second[-1]["seq"] <= 50:
             second.append(p)
     return first, second
-
-
-HISTORY, WINDOW_US = 16, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
-
-
-def evidence_of_two_senders(frames):
-    """The arrival times of the frames NewFrameFilter counts as evidence of a second sender, by its rule:
-    a frame that contradicts one of the last HISTORY frames heard (the same seq with another utime, or
-    seq and utime strictly opposite ways); a first evidence, not within WINDOW_US of another, forgets
-    the history (perhaps a restart)."""
-    found, history, newest = [], [], None
-    for log_utime, seq, utime in frames:
-        if newest == (seq, utime):
-            continue
-        if any((s == seq and u != utime) or (seq > s and utime < u) or (seq < s and utime > u) for s, u in history):
-            if not (found and log_utime - found[-1] < WINDOW_US):
-                history = []
-            found.append(log_utime)
-        history = (history + [(seq, utime)])[-HISTORY:]
-        if newest is None or (utime > newest[1] and seq != newest[0]):
-            newest = (seq, utime)
-    return found
 
 
 def test(build, port, case):

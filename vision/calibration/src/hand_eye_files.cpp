@@ -3,10 +3,11 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "esm/calibration_file.hpp"
 #include "esm/se3.hpp"
@@ -40,6 +41,15 @@ std::set<std::string> top_level_keys(const cv::FileStorage& fs) {
   std::set<std::string> keys;
   for (const std::string& k : fs.root().keys()) keys.insert(k);
   return keys;
+}
+
+// What follows "eMc:" on a top-level line ("eMc", blanks, then ':'), or nothing for another line.
+std::optional<std::string> eMc_entry_rest(const std::string& line) {
+  constexpr std::string_view key = "eMc";
+  if (line.compare(0, key.size(), key) != 0) return std::nullopt;
+  const std::size_t colon = line.find_first_not_of(" \t\r\f\v", key.size());
+  if (colon == std::string::npos || line[colon] != ':') return std::nullopt;
+  return line.substr(colon + 1);
 }
 
 }  // namespace
@@ -112,16 +122,15 @@ std::string with_eMc(const std::string& text, const Eigen::Isometry3d& T_flange_
   std::istringstream in(text);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  const std::regex key(R"(^eMc\s*:(.*)$)");
   std::ostringstream out;
   bool replaced = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    std::smatch m;
-    if (replaced || !std::regex_match(lines[i], m, key)) {
+    const std::optional<std::string> rest_of_line = replaced ? std::nullopt : eMc_entry_rest(lines[i]);
+    if (!rest_of_line) {
       out << lines[i] << "\n";
       continue;
     }
-    std::string rest = m[1].str();
+    const std::string& rest = *rest_of_line;
     const auto comment = rest.find('#');
     const std::string value = comment == std::string::npos ? rest : rest.substr(0, comment);
     if (value.find('[') != std::string::npos) {
