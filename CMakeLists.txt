@@ -81,6 +81,11 @@ endif()
 # What another CMake project gets from find_package(esmservo): the maths and the control laws
 # (esm::esm_math, esm::esm_controller: servo_step and the registry of laws), which need Eigen only.
 # The processes and tools install to bin/, the scenes to share/esmservo/.
+# A sanitized build's libraries call the sanitizers' runtime, so whoever links them must link it too.
+if(ESM_SANITIZE)
+  target_link_options(esm_math INTERFACE -fsanitize=address,undefined)
+  target_link_options(esm_controller INTERFACE -fsanitize=address,undefined)
+endif()
 install(TARGETS esm_math esm_controller esm_warnings EXPORT esmservoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT esmservoTargets NAMESPACE esm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/esmservo)
