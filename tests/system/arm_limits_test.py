@@ -95,8 +95,11 @@ def test(build, port):
               f"the arm ends stopped at a joint limit, joint 5 named: '{last['message']}'")
         lowest = min(j["q5"] for j in log["JOINT_STATE"])
         check(lowest >= 0.6 - 1e-9, f"joint 5 never went below its limit (lowest {lowest:.6f} rad >= 0.6)")
-        still = log["JOINT_STATE"][-50:]
-        check(all(abs(j["qd5"]) < 1e-9 for j in still), "and it stays there")
+        # While commanded into the limit. Once the controller is gone the watchdog ramps the twist down
+        # component by component, and the ramp may move joint 5 away from its limit, which is allowed.
+        still = [j for j in log["JOINT_STATE"] if j["utime"] <= last["utime"]][-50:]
+        check(len(still) == 50 and all(abs(j["qd5"]) < 1e-9 for j in still),
+              "and it stays there while the controller still commands motion into it")
 
     with System(build, port, "arm_singularity") as s:
         goal = list(HOME)
