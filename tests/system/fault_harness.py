@@ -41,9 +41,6 @@ class FaultSystem(System):
         super().__init__(build, port + 1 if split else port, name)
         self.url_a = f"udpm://239.255.76.67:{port}?ttl=0" if split else self.url
         self.log_a = self.dir / "vision_side.lcmlog"
-        # System appends each process's stderr to NAME.err; these tests count lines in this run's.
-        for old in self.dir.glob("*.err"):
-            old.unlink()
 
     def vision(self, extra=(), name="vision"):
         return self.start(name, ["esm-vision", "--lcm-url", self.url_a, "--quiet", *extra])

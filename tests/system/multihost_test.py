@@ -110,8 +110,6 @@ class HostSystem(System):
         super().__init__(build, port, name)
         self.url = f"udpm://239.255.76.67:{port}?ttl={ttl}"
         self.lan, self.offsets, self.one_host = lan, offsets or {}, one_host
-        for old in self.dir.glob("*.err"):  # the harness appends; this run's words only
-            old.unlink()
 
     def host(self, name):
         return self.one_host or HOST_OF.get(name, name.removeprefix("logger-"))

@@ -36,6 +36,10 @@ class System:
         self.dir = Path(build) / "tests" / "system" / "runs" / name
         self.dir.mkdir(parents=True, exist_ok=True)
         self.log = self.dir / "run.lcmlog"
+        # start() appends each process's stderr to NAME.err: this run's alone, for the tests that read
+        # them and for the sanitizers' reports.
+        for old in self.dir.glob("*.err"):
+            old.unlink()
         self.processes = ProcessGroup()
         self.procs = self.processes.procs
 
@@ -126,11 +130,21 @@ class System:
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, exc_type, *exc):
         for proc in self.procs.values():
             if proc.poll() is None:
                 proc.kill()
                 proc.wait()
+        if exc_type is None:
+            self.check_no_sanitizer_report()
+
+    def check_no_sanitizer_report(self):
+        """Under `tools/esm test --sanitize` a process that ASan, LeakSanitizer or UBSan caught says so on
+        its stderr (and exits with its own code, which a stopped process's caller does not see)."""
+        caught = [f"{err.stem}: {line.strip()}" for err in sorted(self.dir.glob("*.err"))
+                  for line in err.read_text(errors="replace").splitlines()
+                  if any(m in line for m in ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:"))]
+        check(not caught, "no sanitizer report from any process" + (f" ({'; '.join(caught[:3])})" if caught else ""))
 
 
 def number(text):
