@@ -28,6 +28,10 @@ if(ESM_SANITIZE)
   # UBSan without it, run the same program correctly.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-fno-sanitize=vptr)
+    # GCC's manual (Instrumentation Options): "sanitizers tend to increase the rate of false positive
+    # warnings, most notably those around -Wmaybe-uninitialized". Under ASan, GCC 12 reports one inside
+    # libstdc++'s <regex> (std::function in _NFA::_M_insert_subexpr_*), which GoogleTest includes.
+    add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
 
@@ -77,6 +81,11 @@ endif()
 # What another CMake project gets from find_package(esmservo): the maths and the control laws
 # (esm::esm_math, esm::esm_controller: servo_step and the registry of laws), which need Eigen only.
 # The processes and tools install to bin/, the scenes to share/esmservo/.
+# A sanitized build's libraries call the sanitizers' runtime, so whoever links them must link it too.
+if(ESM_SANITIZE)
+  target_link_options(esm_math INTERFACE -fsanitize=address,undefined)
+  target_link_options(esm_controller INTERFACE -fsanitize=address,undefined)
+endif()
 install(TARGETS esm_math esm_controller esm_warnings EXPORT esmservoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT esmservoTargets NAMESPACE esm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/esmservo)

@@ -41,9 +41,6 @@ class FaultSystem(System):
         super().__init__(build, port + 1 if split else port, name)
         self.url_a = f"udpm://239.255.76.67:{port}?ttl=0" if split else self.url
         self.log_a = self.dir / "vision_side.lcmlog"
-        # System appends each process's stderr to NAME.err; these tests count lines in this run's.
-        for old in self.dir.glob("*.err"):
-            old.unlink()
 
     def vision(self, extra=(), name="vision"):
         return self.start(name, ["esm-vision", "--lcm-url", self.url_a, "--quiet", *extra])
@@ -136,6 +133,31 @@ def safe_stop(poses, fault_at, until, trigger_s, stop_began=None):
 
 
 STATUS_STALE = 4  # twist_t
+STATUS_TWO_SENDERS = 12  # twist_t
+# From the frame that is the second evidence of two senders: its delivery to the controller and a
+# tick (the logger hears a frame up to 21 ms before the controller does on a loaded machine).
+DETECT_S = 0.05
+
+HISTORY, WINDOW_US = 16, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
+
+
+def evidence_of_two_senders(frames):
+    """The arrival times of the frames NewFrameFilter counts as evidence of a second sender, by its rule:
+    a frame that contradicts one of the last HISTORY frames heard (the same seq with another utime, or
+    seq and utime strictly opposite ways); a first evidence, not within WINDOW_US of another, forgets
+    the history (perhaps a restart)."""
+    found, history, newest = [], [], None
+    for log_utime, seq, utime in frames:
+        if newest == (seq, utime):
+            continue
+        if any((s == seq and u != utime) or (seq > s and utime < u) or (seq < s and utime > u) for s, u in history):
+            if not (found and log_utime - found[-1] < WINDOW_US):
+                history = []
+            found.append(log_utime)
+        history = (history + [(seq, utime)])[-HISTORY:]
+        if newest is None or (utime > newest[1] and seq != newest[0]):
+            newest = (seq, utime)
+    return found
 
 
 def first_zero_twist(twists, fault_at, until, status=STATUS_STALE):
