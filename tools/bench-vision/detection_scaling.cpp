@@ -104,6 +104,7 @@ void BM_CornerFeatures(benchmark::State& state) {
     esm::ImageFeatures features = esm::corner_features(detections, sizes, c.scene.camera);
     benchmark::DoNotOptimize(features.corners.data());
   }
+  state.counters["megapixels"] = width * height_for(width) * 1e-6;  // every row of the CSV has it
 }
 
 }  // namespace
