@@ -5,11 +5,11 @@
 // project_to_pixel puts it, with pixel centres at integer coordinates. Two pixel filters:
 //  - area (the default): each pixel holds the share of its square that each cell of a tag covers, as
 //    a real sensor's would. The fragment shader integrates the cell bitmap over the pixel's footprint
-//    in closed form (renderer.cpp), so one sample per pixel gives the coverage that supersampling only
-//    approaches: edges within 0.003 px of the projection, at about twice the cost of a point sample
-//    where 4 x 4 point samples cost 16-25 times (docs/benchmarks.md, "Vision"). Exact while a cell
-//    spans at least about a pixel; below that (a tag under 8 px across) a pixel averages only the
-//    cells on either side of its nearest cell edge.
+//    in closed form (renderer.cpp), so one sample per pixel gives the coverage that supersampling
+//    only approaches: edges within 0.003 px of the projection, for about twice the cost of one point
+//    sample per pixel, where 16 cost 13-31 times as much (docs/benchmarks.md, "Vision"). Exact while
+//    a cell spans at least about a pixel; below that (a tag under 8 px across) a pixel averages only
+//    the cells on either side of its nearest cell edge.
 //  - point: each sample shows what its centre sees. With supersampling k, k x k samples spread evenly
 //    over the pixel's square are averaged: the brute-force reference (the default until the area
 //    filter; tests/vision/renderer_test.cpp compares the two).
@@ -21,6 +21,7 @@
 // With distort, a point lands where cv::projectPoints puts it with the scene's distortion
 // coefficients: each sample of the distorted image shows what its ray (OpenCV's undistortion of the
 // sample) meets, image corners included (tests/sim/render/distortion_test.cpp, docs/calibration.md).
+// The area filter then draws the undistorted view at twice the samples per axis (renderer.cpp).
 
 #include <cstdint>
 #include <memory>
