@@ -5,7 +5,7 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 
 set(ESM_LCM_TYPES
   feature_point_t features_t twist_t camera_pose_t image_t controller_status_t controller_config_t
-  joint_state_t driver_command_t driver_status_t)
+  joint_state_t driver_command_t driver_status_t vision_status_t)
 
 set(lcm_files "")
 set(cpp_headers "")

@@ -10,7 +10,8 @@ add_library(esm_messages
   src/controller_messages.cpp
   src/camera_pose_message.cpp
   src/image_message.cpp
-  src/driver_messages.cpp)
+  src/driver_messages.cpp
+  src/vision_status_message.cpp)
 target_include_directories(esm_messages PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(esm_messages PUBLIC esm_lcmtypes esm_controller_loop esm_driver esm_common esm_math
   PRIVATE esm_warnings)

@@ -7,6 +7,7 @@ add_library(esm_controller_loop
   src/desired_features.cpp
   src/controller_config.cpp
   src/controller_core.cpp
-  src/loop_statistics.cpp)
+  src/loop_statistics.cpp
+  src/stale_threshold.cpp)
 target_include_directories(esm_controller_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_controller_loop PUBLIC esm_controller esm_scene PRIVATE esm_common esm_warnings)

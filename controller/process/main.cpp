@@ -5,6 +5,7 @@
 #include <sched.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -44,8 +45,8 @@ namespace {
 struct ProcessConfig {
   std::string lcm_url = default_lcm_url();
   double rate = 100.0;         // Hz, control loop
-  double camera_rate = 30.0;   // Hz, of the features: sets the defaults of stale_after and the step period
-  double stale_after = 0.0;    // s, 0 = 3 camera periods
+  double camera_rate = 30.0;   // Hz, the features' nominal rate: the step period, the stale threshold's start and ceiling
+  double stale_after = 0.0;    // s, the stale threshold's ceiling; 0 = 3 camera periods (at least kMinStaleAfter)
   double status_rate = 10.0;   // Hz
   std::string law = "pmj";
   double gain = 0.5;
@@ -76,8 +77,10 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
                    "Laws: " + law_names() + ".");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
   flags.add("rate", "control loop rate, Hz (up to 1000)", c.rate);
-  flags.add("camera-rate", "rate of the features, Hz: sets the stale threshold and the step period", c.camera_rate);
-  flags.add("stale-after", "s after which features are stale and the twist zero (0 = 3 camera periods)", c.stale_after);
+  flags.add("camera-rate", "nominal rate of the features, Hz: the step period, and the stale threshold until the real "
+            "frame interval is measured", c.camera_rate);
+  flags.add("stale-after", "s: the ceiling of the stale threshold, which follows 3 real frame intervals (0 = 3 camera "
+            "periods, at least " + std::to_string(kMinStaleAfter) + " s)", c.stale_after);
   flags.add("status-rate", "CONTROLLER_STATUS rate, Hz", c.status_rate);
   flags.add("law", "control law", c.law);
   flags.add("gain", "constant gain lambda, 1/s", c.gain);
@@ -111,8 +114,9 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   if (auto code = flags.parse(argc, argv)) return code;
   if (!(c.rate > 0.0 && c.rate <= 1000.0)) throw std::invalid_argument("--rate must be in (0, 1000] Hz");
   if (!(c.camera_rate > 0.0)) throw std::invalid_argument("--camera-rate must be positive");
-  if (!(c.stale_after >= 0.0 && c.stale_after <= kMaxStaleAfter)) {
-    throw std::invalid_argument("--stale-after must be in [0, " + std::to_string(kMaxStaleAfter) + "] s");
+  if (!(c.stale_after == 0.0 || (c.stale_after >= kMinStaleAfter && c.stale_after <= kMaxStaleAfter))) {
+    throw std::invalid_argument("--stale-after must be 0 or in [" + std::to_string(kMinStaleAfter) + ", " +
+                                std::to_string(kMaxStaleAfter) + "] s");
   }
   if (!(c.status_rate > 0.0 && c.status_rate <= c.rate)) throw std::invalid_argument("--status-rate must be in (0, --rate]");
   if (find_law<6>(c.law) == nullptr) throw std::invalid_argument("unknown --law '" + c.law + "'; one of: " + law_names());
@@ -144,7 +148,8 @@ ControllerConfig controller_config(const ProcessConfig& c) {
   config.servo.period = 1.0 / c.camera_rate;
   config.min_points = c.min_points;
   config.max_points = c.max_points;
-  config.stale_after = c.stale_after > 0.0 ? c.stale_after : 3.0 / c.camera_rate;
+  config.stale_after = c.stale_after > 0.0 ? c.stale_after
+                                           : std::clamp(StaleThreshold::kStalePeriods / c.camera_rate, kMinStaleAfter, kMaxStaleAfter);
   config.converged_px = c.converged_px;
   config.converged_frames = c.converged_frames;
   const Scene scene = load_scene(c.scene);
@@ -228,7 +233,9 @@ int run(const ProcessConfig& pc) {
   LoopStatistics stats(1.0 / pc.rate, 2 * status_every);
   if (!pc.config_from_log.empty()) std::cerr << "esm-controller: configuration from " << pc.config_from_log << "\n";
   std::cerr << "esm-controller: " << config.servo.law->info.name << ", " << config.desired.size()
-            << " desired points, loop " << pc.rate << " Hz, stale after " << config.stale_after << " s, id "
+            << " desired points, loop " << pc.rate << " Hz, stale after " << StaleThreshold::kStalePeriods
+            << " frame intervals within ["
+            << kMinStaleAfter << ", " << config.stale_after << "] s, id "
             << controller_id << "\n";
   config_out.publish(config_msg);
 
@@ -245,7 +252,7 @@ int run(const ProcessConfig& pc) {
     const std::int64_t wake_ns = monotonic_ns();
     have_frame = latest->take() || have_frame;
     const TickResult& tick = core.tick(have_frame ? &latest->read() : nullptr, wake_ns);
-    fill_twist_message(tick, realtime_us(), seq, twist);
+    fill_twist_message(tick, realtime_us(), seq, monotonic_ns() - wake_ns, twist);
     const bool driver_stopped = driver_stopped_flag.load();
     const bool two_senders = !driver_stopped && wake_ns < second_sender_until_ns.load(std::memory_order_relaxed);
     if (two_senders) {
@@ -307,7 +314,8 @@ int run(const ProcessConfig& pc) {
   TickResult stop;
   stop.step = &core.last_step();
   stop.status = stop.step->features_seq >= 0 ? TwistStatus::stale : TwistStatus::no_features;
-  fill_twist_message(stop, realtime_us(), seq, twist);
+  if (have_frame) stop.features_age = static_cast<double>(monotonic_ns() - latest->read().arrival_ns) * 1e-9;
+  fill_twist_message(stop, realtime_us(), seq, 0, twist);
   twist_out.publish(twist);
   std::cerr << "esm-controller: stopped after " << seq << " ticks, " << schedule.missed() << " deadline misses, final "
             << describe(last_state) << " at " << core.last_step().error_px_max << " px\n";

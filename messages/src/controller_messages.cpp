@@ -1,5 +1,8 @@
 #include "esm/controller_messages.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "esm/features_message.hpp"
@@ -29,11 +32,13 @@ static_assert(same(ControllerState::fault, controller_status_t::STATE_FAULT));
 
 }  // namespace
 
-void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t seq, twist_t& msg) {
+void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t seq, std::int64_t tick_ns, twist_t& msg) {
   msg.utime = utime;
   msg.seq = seq;
   msg.features_seq = tick.step->features_seq;
   msg.features_utime = tick.step->features_utime;
+  msg.features_age_us = tick.step->features_seq >= 0 ? std::llround(tick.features_age * 1e6) : -1;
+  msg.tick_us = static_cast<std::int32_t>(std::clamp<std::int64_t>((tick_ns + 500) / 1000, 0, INT32_MAX));
   for (int i = 0; i < 3; ++i) {
     msg.v[i] = tick.twist(i);
     msg.omega[i] = tick.twist(3 + i);
@@ -52,6 +57,8 @@ void fill_status_message(const TickResult& tick, const LoopSummary& timing, cons
   msg.message.assign(words.data(), words.size());
   msg.features_seq = step.features_seq;
   msg.features_age = tick.features_age;
+  msg.stale_after = tick.stale_after;
+  msg.frame_interval = tick.frame_interval;
   msg.error_norm = step.error_norm;
   msg.error_px_max = step.error_px_max;
   msg.error_px_rms = step.error_px_rms;

@@ -44,7 +44,9 @@ struct SimConfig {
   bool arm = false;
   CommandGateConfig gate;
   double rate = 1000.0;          // Hz, integration
-  double publish_rate = 200.0;   // Hz, CAMERA_POSE and JOINT_STATE
+  // Hz, CAMERA_POSE and JOINT_STATE: every tick, since vision renders each frame on a pose's arrival
+  // (a pose that waits for the camera is latency) and cannot make frames faster than poses come.
+  double publish_rate = 1000.0;
   double status_rate = 10.0;     // Hz, DRIVER_STATUS
   double margin_px = 0.0;
   double duration = 0.0;

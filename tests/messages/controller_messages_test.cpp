@@ -1,6 +1,7 @@
 // What crosses a process boundary or a file comes back exactly as it left.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -120,7 +121,7 @@ TEST(ControllerConfigMessage, EveryFieldOfRandomConfigurationsRoundTrips) {
     c.servo.period = unit(rng);
     c.min_points = 4 + trial % 4;
     c.max_points = 64 + trial % 100;
-    c.stale_after = unit(rng);
+    c.stale_after = std::max(kMinStaleAfter, unit(rng));
     c.converged_px = unit(rng);
     c.converged_frames = 1 + trial % 20;
     c.fx = 100.0 + 1000.0 * unit(rng);

@@ -91,6 +91,8 @@ def parse_args(argv):
     p.add_argument("--camera-rate", type=float,
                    help="vision frame rate, Hz; 0: as fast as it can (the controller then keeps its 30 Hz "
                         "stale threshold and step)")
+    p.add_argument("--supersampling", type=int,
+                   help="vision's render: samples per pixel along each axis (esm-vision --supersampling)")
     p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
     p.add_argument("--summary", help="also write the summary to this file")
     p.add_argument("--robot", help="simulate this arm (sim/robots/NAME.yaml, e.g. ur5e); default: the free camera")
@@ -175,6 +177,8 @@ class Run:
                     vision.append("--publish-images")
                 if a.camera_rate is not None:
                     vision += ["--rate", str(a.camera_rate)]
+                if a.supersampling is not None:
+                    vision += ["--supersampling", str(a.supersampling)]
                 self.start("vision", vision)
             if "controller" in parts:
                 summary, code = self.run_controller(url)

@@ -23,6 +23,7 @@
 #include "esm/image_message.hpp"
 #include "esm/log_reader.hpp"
 #include "esm/twist_t.hpp"
+#include "esm/vision_status_t.hpp"
 
 namespace esm {
 namespace {
@@ -80,6 +81,7 @@ class Exporter {
     if (joint_state_t m; decode_as(e, m)) return joint_state(e, m);
     if (driver_status_t m; decode_as(e, m)) return driver_status(e, m);
     if (driver_command_t m; decode_as(e, m)) return driver_command(e, m);
+    if (vision_status_t m; decode_as(e, m)) return vision_status(e, m);
     ++skipped_[e.channel];
   }
 
@@ -136,8 +138,12 @@ class Exporter {
   void twist(const LogEvent& e, const twist_t& m) {
     Row r;
     r << e.timestamp << m.utime << m.seq << m.controller_id << m.features_seq << m.features_utime << m.v[0] << m.v[1]
-      << m.v[2] << m.omega[0] << m.omega[1] << m.omega[2] << m.law << int(m.status);
-    write(e.channel, "log_utime,utime,seq,controller_id,features_seq,features_utime,vx,vy,vz,wx,wy,wz,law,status", r);
+      << m.v[2] << m.omega[0] << m.omega[1] << m.omega[2] << m.law << int(m.status) << m.features_age_us
+      << int(m.tick_us);
+    write(e.channel,
+          "log_utime,utime,seq,controller_id,features_seq,features_utime,vx,vy,vz,wx,wy,wz,law,status,"
+          "features_age_us,tick_us",
+          r);
   }
   void pose(const LogEvent& e, const camera_pose_t& m) {
     Row r;
@@ -152,11 +158,12 @@ class Exporter {
       << m.features_seq << m.features_age << m.error_norm << m.error_px_max << m.error_px_rms << int(m.points_seen)
       << int(m.points_used) << m.ticks << m.period_nominal << m.period_mean << m.period_min << m.period_max
       << m.jitter_p99 << m.deadline_misses << m.step_time_mean << m.step_time_max << m.frames_refused
-      << m.packets_refused;
+      << m.packets_refused << m.stale_after << m.frame_interval;
     write(e.channel,
           "log_utime,utime,controller_id,state,law,twist_status,message,features_seq,features_age,error_norm,"
           "error_px_max,error_px_rms,points_seen,points_used,ticks,period_nominal,period_mean,period_min,period_max,"
-          "jitter_p99,deadline_misses,step_time_mean,step_time_max,frames_refused,packets_refused",
+          "jitter_p99,deadline_misses,step_time_mean,step_time_max,frames_refused,packets_refused,stale_after,"
+          "frame_interval",
           r);
   }
   void config(const LogEvent& e, const controller_config_t& m) {
@@ -230,6 +237,18 @@ class Exporter {
     Row r;
     r << e.timestamp << m.utime << m.seq << int(m.command) << m.controller_id << m.sender;
     write(e.channel, "log_utime,utime,seq,command,controller_id,sender", r);
+  }
+  void vision_status(const LogEvent& e, const vision_status_t& m) {
+    Row r;
+    r << e.timestamp << m.utime << m.seq << m.frame_utime << int(m.camera_id) << int(m.points) << m.pose_age_us
+      << m.render_us << m.detect_us << m.features_us << m.send_us << m.frames << m.frames_without_features
+      << m.frames_failed << m.periods_missed << m.poses_superseded << m.images_dropped << m.poses_refused
+      << m.images_refused << m.packets_refused;
+    write(e.channel,
+          "log_utime,utime,seq,frame_utime,camera_id,points,pose_age_us,render_us,detect_us,features_us,send_us,"
+          "frames,frames_without_features,frames_failed,periods_missed,poses_superseded,images_dropped,"
+          "poses_refused,images_refused,packets_refused",
+          r);
   }
 
   std::filesystem::path dir_;

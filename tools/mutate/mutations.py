@@ -63,8 +63,8 @@ MUTATIONS = [
          why="a NaN twist is published as a command"),
     # controller core
     dict(id="stale-never", file="controller/loop/src/controller_core.cpp",
-         find="  if (t.features_age > config_.stale_after) {",
-         replace="  if (t.features_age > 1e9 * config_.stale_after) {",
+         find="  if (t.features_age > t.stale_after) {",
+         replace="  if (t.features_age > 1e9 * t.stale_after) {",
          why="features never go stale: the last twist keeps the robot moving after vision dies"),
     dict(id="new-frame-seq-only", file="controller/loop/src/feature_frame.cpp",
          find="  const bool newer = !any_ || (utime > utime_ && seq != seq_);",

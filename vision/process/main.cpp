@@ -1,9 +1,11 @@
 // esm-vision: the camera. Gets frames from a source, detects AprilTags, publishes their corners on
-// FEATURES. Sources: render (the scene at the latest CAMERA_POSE, the image stamped with the pose's
-// utime), lcm (IMAGE messages, e.g. a log played back), files, video, camera.
+// FEATURES and, for each frame, where its time went and what was dropped on VISION_STATUS. Sources:
+// render (the scene at a CAMERA_POSE, rendered on the pose's arrival and stamped with its utime), lcm
+// (IMAGE messages, e.g. a log played back), files, video, camera.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +21,8 @@
 #include "esm/channels.hpp"
 #include "esm/features_message.hpp"
 #include "esm/image_message.hpp"
+#include "esm/publisher.hpp"
+#include "esm/vision_status_message.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/image_files_source.hpp"
 #include "esm/lcm_url.hpp"
@@ -46,6 +50,7 @@ struct VisionConfig {
   bool publish_images = false;
   double duration = 0.0;
   std::string pose_channel{channel::kCameraPose}, image_channel{channel::kImage}, features_channel{channel::kFeatures};
+  std::string status_channel{channel::kVisionStatus};
   double quad_decimate = 1.0;
   RenderOptions render;
   bool quiet = false;
@@ -53,9 +58,10 @@ struct VisionConfig {
 
 std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   FlagParser flags("esm-vision",
-                   "Camera process: frames -> AprilTag corners -> FEATURES. In render mode it draws the scene\n"
-                   "at the latest CAMERA_POSE at --rate (with --rate 0, on each new pose's arrival) and stamps\n"
-                   "the image with the pose's utime.");
+                   "Camera process: frames -> AprilTag corners -> FEATURES, and per frame VISION_STATUS (stage\n"
+                   "times, drops). In render mode it draws the scene at --rate, each frame on the first CAMERA_POSE\n"
+                   "to arrive in its period (with --rate 0: as fast as it can, on the newest pose), and stamps the\n"
+                   "image with the pose's utime.");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL); image receivers get recv_buf_size added", c.lcm_url);
   flags.add("source", "render, lcm (IMAGE messages), files, video or camera", c.source);
   flags.add("scene", "scene file: the camera's calibration and the tags' sizes (and what to render)", c.scene);
@@ -67,6 +73,7 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   flags.add("pose-channel", "input channel of the pose (render)", c.pose_channel);
   flags.add("image-channel", "channel of the images (input for lcm, output for --publish-images)", c.image_channel);
   flags.add("features-channel", "output channel", c.features_channel);
+  flags.add("status-channel", "output channel of the per-frame status", c.status_channel);
   flags.add("quad-decimate", "AprilTag quad_decimate (2 is about 3x faster, less accurate)", c.quad_decimate);
   flags.add("supersampling", "render: samples per pixel along each axis", c.render.supersampling);
   flags.add("blur-sigma", "render: Gaussian blur, px", c.render.blur_sigma);
@@ -87,32 +94,73 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   return std::nullopt;
 }
 
-// The newest valid CAMERA_POSE, handed out once: a live RenderedSource renders each new pose.
-struct LatestPose {
-  std::optional<RenderedSource::StampedPose> fresh;
-  long refused = 0;
-  RateLimitedLog log{"esm-vision"};
+// What a live source waits for before each frame, and what it refused or dropped on the way.
+class LiveInput {
+ public:
+  virtual ~LiveInput() = default;
+  // Handles LCM until the next frame's input is there, or until stop() says to give up.
+  virtual void await(lcm::LCM& lcm, bool periodic, const std::function<bool()>& stop) = 0;
+  virtual void count(VisionCounters& counters) const = 0;
+  // ns from the arrival of the last input handed out to the moment it was handed out; -1 if unknown.
+  virtual std::int64_t age_ns() const { return -1; }
+};
+
+// The newest valid CAMERA_POSE, handed out once, and when it arrived on vision's clock. A frame is
+// rendered on a pose's arrival: at a fixed rate, on the first pose to arrive after the camera period
+// begins (one that came earlier is older than the next one will be, and is superseded); at --rate 0,
+// on the newest pose that came in while the last frame was processed, else on the next to arrive.
+// The image is stamped with the pose's utime, so a pose that waits for its render is latency.
+class LatestPose : public LiveInput {
+ public:
   void on_pose(const camera_pose_t& m) {
     const std::optional<Eigen::Isometry3d> T = pose_from_message(m);
     if (!T) {
-      ++refused;
-      log.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", monotonic_ns());
+      ++refused_;
+      log_.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", monotonic_ns());
       return;
     }
-    fresh = RenderedSource::StampedPose{*T, m.utime};
+    if (fresh_) ++superseded_;
+    fresh_ = RenderedSource::StampedPose{*T, m.utime};
+    arrival_ns_ = monotonic_ns();
   }
-  std::optional<RenderedSource::StampedPose> take() { return std::exchange(fresh, std::nullopt); }
+  void await(lcm::LCM& lcm, bool periodic, const std::function<bool()>& stop) override {
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    if (periodic && fresh_) {
+      ++superseded_;
+      fresh_.reset();
+    }
+    while (!fresh_ && !stop()) lcm.handleTimeout(kPollMs);
+  }
+  std::optional<RenderedSource::StampedPose> take() {
+    if (fresh_) age_ns_ = monotonic_ns() - arrival_ns_;
+    return std::exchange(fresh_, std::nullopt);
+  }
+  void count(VisionCounters& counters) const override {
+    counters.poses_refused = refused_;
+    counters.poses_superseded = superseded_;
+  }
+  std::int64_t age_ns() const override { return age_ns_; }
+
+  static constexpr int kPollMs = 100;  // how often a wait for a pose looks at the stop request
+
+ private:
+  std::optional<RenderedSource::StampedPose> fresh_;
+  std::int64_t arrival_ns_ = 0, age_ns_ = -1;
+  std::int64_t refused_ = 0, superseded_ = 0;
+  RateLimitedLog log_{"esm-vision"};
 };
 
 // Each IMAGE becomes a pushed frame that keeps its seq, so that replaying a log reproduces its features.
-struct ImageInput {
-  PushedFrameSource& source;
-  long refused = 0;
-  RateLimitedLog log{"esm-vision"};
+// One message is handled per frame, so that images are processed in order and none is dropped while
+// vision keeps up.
+class ImageInput : public LiveInput {
+ public:
+  explicit ImageInput(PushedFrameSource& source) : source_(source) {}
   void on_image(const image_t& m) {
     if (const std::string problem = image_problem(m); !problem.empty()) {
-      ++refused;
-      log.report("refusing image " + std::to_string(m.seq) + ": " + problem, monotonic_ns());
+      ++refused_;
+      log_.report("refusing image " + std::to_string(m.seq) + ": " + problem, monotonic_ns());
       return;
     }
     RawFrame raw;
@@ -126,40 +174,72 @@ struct ImageInput {
                  : m.pixel_format == image_t::PIXEL_FORMAT_RGB8 ? PixelFormat::rgb8
                                                                 : PixelFormat::bgr8;  // image_problem refused others
     raw.data = std::span<const std::uint8_t>(m.data.data(), m.data.size());
-    source.push(raw);
+    source_.push(raw);
   }
+  void await(lcm::LCM& lcm, bool, const std::function<bool()>&) override { lcm.handleTimeout(100); }
+  void count(VisionCounters& counters) const override {
+    counters.images_refused = refused_;
+    counters.images_dropped = static_cast<std::int64_t>(source_.dropped());
+  }
+  std::int64_t refused() const { return refused_; }
+
+ private:
+  PushedFrameSource& source_;
+  std::int64_t refused_ = 0;
+  RateLimitedLog log_{"esm-vision"};
 };
 
+// Publishes each frame's FEATURES, then its VISION_STATUS (and its IMAGE with --publish-images): the
+// features go first, since the controller waits for them.
 class FeatureOutput {
  public:
-  FeatureOutput(lcm::LCM& lcm, const VisionConfig& c) : lcm_(lcm), c_(c) {}
+  FeatureOutput(lcm::LCM& lcm, const VisionConfig& c)
+      : lcm_(lcm), c_(c), status_out_(lcm, c.status_channel, vision_status_t{}.getEncodedSize()) {}
 
-  void process(VisionPipeline& pipeline, const Frame& frame, std::int64_t seq) {
+  // inputs: the counters of the source's inputs and of the camera's schedule.
+  void process(VisionPipeline& pipeline, const Frame& frame, std::int64_t seq, VisionFrameTimes times,
+               const VisionCounters& inputs) {
     const ImageFeatures f = pipeline.process(frame);
+    times.detect_ns = pipeline.last_times().detect_ns;
+    times.features_ns = pipeline.last_times().features_ns;
+    const features_t msg = message_from_points(f.corners, f.utime, seq, c_.camera_id);
+    const std::int64_t send_ns = monotonic_ns();
+    lcm_.publish(c_.features_channel, &msg);
+    times.send_ns = monotonic_ns() - send_ns;
+    const std::int64_t sent_utime = realtime_us();
+
+    const bool empty = f.corners.empty();
+    ++counters_.frames;
+    if (empty) ++counters_.frames_without_features;
+    if (!f.problem.empty()) ++counters_.frames_failed;
+    VisionCounters all = inputs;
+    all.frames = counters_.frames;
+    all.frames_without_features = counters_.frames_without_features;
+    all.frames_failed = counters_.frames_failed;
+    fill_vision_status({seq, f.utime, c_.camera_id, msg.n}, times, all, sent_utime, status_);
+    status_out_.publish(status_);
+
     if (c_.publish_images && !frame.grey.empty()) {
       const cv::Mat& g = frame.grey;
       const image_t image = image_message(std::span<const std::uint8_t>(g.data, g.step[0] * static_cast<std::size_t>(g.rows)),
                                           g.cols, g.rows, static_cast<int>(g.step[0]), frame.utime, seq, c_.camera_id);
       lcm_.publish(c_.image_channel, &image);
     }
-    const features_t msg = message_from_points(f.corners, f.utime, seq, c_.camera_id);
-    lcm_.publish(c_.features_channel, &msg);
-    ++frames_;
-    const bool empty = f.corners.empty();
     if (!c_.quiet && (empty != last_empty_ || !f.problem.empty())) {
       std::cerr << "esm-vision: " << frame.name << ": "
                 << (f.problem.empty() ? std::to_string(f.corners.size()) + " corners" : f.problem) << "\n";
     }
     last_empty_ = empty;
-    if (empty) ++empty_;
   }
-  long frames() const { return frames_; }
-  long empty() const { return empty_; }
+  std::int64_t frames() const { return counters_.frames; }
+  std::int64_t empty() const { return counters_.frames_without_features; }
 
  private:
   lcm::LCM& lcm_;
   const VisionConfig& c_;
-  long frames_ = 0, empty_ = 0;
+  Publisher<vision_status_t> status_out_;
+  vision_status_t status_{};
+  VisionCounters counters_;
   bool last_empty_ = false;
 };
 
@@ -167,25 +247,24 @@ bool out_of_time(const VisionConfig& c, std::int64_t start_ns) {
   return stop_requested() || (c.duration > 0.0 && static_cast<double>(monotonic_ns() - start_ns) * 1e-9 >= c.duration);
 }
 
-// The one loop of every source. At a fixed --rate it waits for each camera period, handles what
-// LCM has, and takes a frame; with --rate 0, or for images over LCM, it takes a frame as soon as one
-// is there (a live source's frames arrive with LCM's messages).
-int run_loop(const VisionConfig& c, ImageSource& source, lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
+// The one loop of every source. At a fixed --rate it waits for each camera period, then for the
+// live source's input (LiveInput::await), and takes a frame; with --rate 0, or for images over LCM, it
+// takes a frame as soon as its input is there. input: null for a source that is not live;
+// packets_refused: the input channel's undecodable packets.
+int run_loop(const VisionConfig& c, ImageSource& source, LiveInput* input, const std::function<std::int64_t()>& packets_refused,
+             lcm::LCM& lcm, VisionPipeline& pipeline, FeatureOutput& out) {
   const std::int64_t start_ns = monotonic_ns();
   std::optional<PeriodicSchedule> schedule;
   if (c.rate > 0.0 && c.source != "lcm") schedule.emplace(static_cast<std::int64_t>(std::llround(1e9 / c.rate)), start_ns);
+  const std::function<bool()> stop = [&] { return out_of_time(c, start_ns); };
   std::int64_t seq = 0, readable = 0, waits = 0;
-  while (!out_of_time(c, start_ns)) {
+  while (!stop()) {
     if (schedule) schedule->wait();
-    if (source.live()) {
-      if (schedule) {
-        while (lcm.handleTimeout(0) > 0) {
-        }
-      } else {
-        lcm.handleTimeout(100);
-      }
-    }
+    if (input) input->await(lcm, schedule.has_value(), stop);
+    const std::int64_t frame_start_ns = monotonic_ns();
     std::optional<Frame> frame = source.next();
+    VisionFrameTimes times;
+    times.render_ns = monotonic_ns() - frame_start_ns;
     if (!frame) {
       if (!source.live()) break;
       // A camera on a robot that does not report its pose produces no image we could stamp.
@@ -195,9 +274,14 @@ int run_loop(const VisionConfig& c, ImageSource& source, lcm::LCM& lcm, VisionPi
       }
       continue;
     }
+    if (input) times.pose_age_ns = c.source == "render" ? input->age_ns() : -1;
     if (frame->utime == 0) frame->utime = realtime_us();
     readable += frame->grey.empty() ? 0 : 1;
-    out.process(pipeline, *frame, frame->seq >= 0 ? frame->seq : seq);
+    VisionCounters inputs;
+    if (input) input->count(inputs);
+    inputs.packets_refused = packets_refused ? packets_refused() : 0;
+    inputs.periods_missed = schedule ? schedule->missed() : 0;
+    out.process(pipeline, *frame, frame->seq >= 0 ? frame->seq : seq, times, inputs);
     ++seq;
   }
   std::cerr << "esm-vision: " << out.frames() << " frames processed, " << out.empty() << " without features"
@@ -239,14 +323,19 @@ int run(const VisionConfig& c) {
     Receiver<camera_pose_t> poses(lcm, c.pose_channel, "esm-vision", [&pose](const camera_pose_t& m) { pose.on_pose(m); });
     RenderedSource source([&](const Eigen::Isometry3d& T) { return renderer.render(scene, T); },
                           [&pose] { return pose.take(); });
-    return run_loop(c, source, lcm, pipeline, out);
+    const int code = run_loop(c, source, &pose, [&poses] { return poses.refused(); }, lcm, pipeline, out);
+    VisionCounters n;
+    pose.count(n);
+    std::cerr << "esm-vision: " << n.poses_refused << " poses refused, " << poses.refused() << " undecodable, "
+              << n.poses_superseded << " superseded before their render\n";
+    return code;
   }
   if (c.source == "lcm") {
     PushedFrameSource source(1);
-    ImageInput input{source};
+    ImageInput input(source);
     Receiver<image_t> images(lcm, c.image_channel, "esm-vision", [&input](const image_t& m) { input.on_image(m); });
-    const int code = run_loop(c, source, lcm, pipeline, out);
-    std::cerr << "esm-vision: " << input.refused << " images refused, " << images.refused() << " undecodable, "
+    const int code = run_loop(c, source, &input, [&images] { return images.refused(); }, lcm, pipeline, out);
+    std::cerr << "esm-vision: " << input.refused() << " images refused, " << images.refused() << " undecodable, "
               << source.dropped() << " dropped\n";
     return code;
   }
@@ -254,7 +343,7 @@ int run(const VisionConfig& c) {
   if (c.source == "files") source = std::make_unique<ImageFilesSource>(std::vector<std::string>{c.input});
   if (c.source == "video") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::video_file(c.input));
   if (c.source == "camera") source = std::make_unique<VideoCaptureSource>(VideoCaptureSource::camera(camera_index(c.input)));
-  return run_loop(c, *source, lcm, pipeline, out);
+  return run_loop(c, *source, nullptr, {}, lcm, pipeline, out);
 }
 
 }  // namespace

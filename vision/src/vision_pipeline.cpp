@@ -1,6 +1,7 @@
 #include "esm/vision_pipeline.hpp"
 
 #include "esm/grey_image.hpp"
+#include "esm/process_clock.hpp"
 
 namespace esm {
 
@@ -20,6 +21,7 @@ VisionPipeline::VisionPipeline(const Scene& scene, const AprilTagOptions& option
     : VisionPipeline(scene.camera, tag_sizes(scene, options.family), options) {}
 
 ImageFeatures VisionPipeline::process(const Frame& frame) {
+  times_ = PipelineTimes{};
   std::vector<std::string> notes = frame.notes;
   std::string problem = frame.problem;
   cv::Mat grey = frame.grey;
@@ -45,7 +47,12 @@ ImageFeatures VisionPipeline::process(const Frame& frame) {
     out.notes = notes;
     return out;
   }
-  ImageFeatures out = corner_features(detector_.detect(grey), sizes_, camera_);
+  const std::int64_t start_ns = monotonic_ns();
+  const std::vector<TagDetection> detections = detector_.detect(grey);
+  const std::int64_t detected_ns = monotonic_ns();
+  ImageFeatures out = corner_features(detections, sizes_, camera_);
+  times_.detect_ns = detected_ns - start_ns;
+  times_.features_ns = monotonic_ns() - detected_ns;
   out.utime = frame.utime;
   out.name = frame.name;
   out.notes.insert(out.notes.begin(), notes.begin(), notes.end());

@@ -18,8 +18,9 @@ void validate(const ControllerConfig& c) {
   for (std::size_t i = 1; i < c.desired.size(); ++i) {
     if (!(c.desired[i - 1].key < c.desired[i].key)) throw std::invalid_argument("the desired features must be sorted by key, without repeats");
   }
-  if (!(c.stale_after > 0.0 && c.stale_after <= kMaxStaleAfter)) {
-    throw std::invalid_argument("--stale-after must be in (0, " + std::to_string(kMaxStaleAfter) + "] s");
+  if (!(c.stale_after >= kMinStaleAfter && c.stale_after <= kMaxStaleAfter)) {
+    throw std::invalid_argument("--stale-after must be in [" + std::to_string(kMinStaleAfter) + ", " +
+                                std::to_string(kMaxStaleAfter) + "] s");
   }
   if (!(c.converged_px > 0.0 && std::isfinite(c.converged_px))) throw std::invalid_argument("--converged-px must be positive");
   if (c.converged_frames < 1) throw std::invalid_argument("--converged-frames must be at least 1");

@@ -69,7 +69,8 @@ std::string_view describe(ControllerState s) {
   return "unknown";
 }
 
-ControllerCore::ControllerCore(ControllerConfig config) : config_(checked(config)) {
+ControllerCore::ControllerCore(ControllerConfig config)
+    : config_(checked(config)), stale_(config_.servo.period, config_.stale_after) {
   const int most = std::min(static_cast<int>(config_.desired.size()), config_.max_points);
   workspaces_.reserve(static_cast<std::size_t>(most - config_.min_points + 1));
   for (int n = config_.min_points; n <= most; ++n) workspaces_.emplace_back(n);
@@ -146,13 +147,16 @@ const TickResult& ControllerCore::tick(const FeatureFrame* latest, std::int64_t 
   TickResult& t = tick_;
   t = TickResult{};
   t.step = &last_;
-  if (latest == nullptr) return t;
-  if (!stepped_any_ || !same_image(*latest, last_.features_seq, last_.features_utime)) {
+  if (latest != nullptr && (!stepped_any_ || !same_image(*latest, last_.features_seq, last_.features_utime))) {
     step(*latest);
+    stale_.on_frame(latest->arrival_ns);
     t.stepped = true;
   }
+  t.stale_after = stale_.seconds();
+  t.frame_interval = stale_.typical_interval();
+  if (latest == nullptr) return t;
   t.features_age = static_cast<double>(now_ns - latest->arrival_ns) * 1e-9;
-  if (t.features_age > config_.stale_after) {
+  if (t.features_age > t.stale_after) {
     t.status = TwistStatus::stale;
     t.state = ControllerState::stale;
     return t;

@@ -22,5 +22,6 @@ inline constexpr std::string_view kControllerConfig = "CONTROLLER_CONFIG";  // c
 inline constexpr std::string_view kJointState = "JOINT_STATE";              // arm driver -> monitors, calibration
 inline constexpr std::string_view kDriverCommand = "DRIVER_COMMAND";        // tools, launch -> robot driver
 inline constexpr std::string_view kDriverStatus = "DRIVER_STATUS";          // robot driver -> controller, monitors
+inline constexpr std::string_view kVisionStatus = "VISION_STATUS";          // vision -> monitors, logs (per frame)
 
 }  // namespace esm::channel

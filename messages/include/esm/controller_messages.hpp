@@ -15,7 +15,8 @@
 namespace esm {
 
 // Fills msg in place from a tick; msg.law is left as it is, so the loop never touches a string.
-void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t seq, twist_t& msg);
+// tick_ns: how long the tick has run (its wake-up to utime), on the controller's monotonic clock.
+void fill_twist_message(const TickResult& tick, std::int64_t utime, std::int64_t seq, std::int64_t tick_ns, twist_t& msg);
 
 // Fills msg in place from a tick and the loop's timing; msg.law, controller_id and period_nominal are
 // set once by the caller, and msg.message is assigned within its reserved capacity.

@@ -37,9 +37,9 @@ TEST(ControllerAllocation, ATickAllocatesNothingWhateverItsInput) {
       latest->write_slot() = frames[k];
       latest->publish();
       ASSERT_TRUE(latest->take());
-      for (std::int64_t t : {0, 50, 500}) {  // fresh, fresh, stale
+      for (std::int64_t t : {0, 10, 500}) {  // fresh, fresh, stale (frames 1 ms apart: the threshold's floor)
         const TickResult& tick = core.tick(&latest->read(), frames[k].arrival_ns + t * 1'000'000);
-        fill_twist_message(tick, 1, static_cast<std::int64_t>(k), msg);
+        fill_twist_message(tick, 1, static_cast<std::int64_t>(k), 1000, msg);
         msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
         stats.record(0.01, 1e-4);
       }

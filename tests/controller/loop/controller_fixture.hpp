@@ -29,6 +29,7 @@ inline const Eigen::Isometry3d kStart = camera_at(0.03, -0.02, -1.05, 0.02, -0.0
 inline ControllerConfig config_for(const Scene& scene, const Eigen::Isometry3d& goal = kGoal) {
   ControllerConfig c;
   c.desired = desired_from_scene(scene, goal);
+  c.servo.period = 1.0 / 30.0;  // a 30 Hz camera: the stale threshold starts at its ceiling, 3 periods
   c.stale_after = 0.1;
   return c;
 }

@@ -5,7 +5,8 @@
 //
 // Determinism: a twist depends only on the frames stepped so far, in order, and the configuration.
 // A frame is stepped once, the first time a tick sees it; the time only decides whether the result is
-// sent (fresh) or replaced by zero (stale). Replaying the same frames reproduces the twists bit for bit.
+// sent (fresh) or replaced by zero (stale), against a threshold that follows the frames' arrivals
+// (stale_threshold.hpp). Replaying the same frames reproduces the twists bit for bit.
 //
 // No allocation after construction: servo states for every point count are made up front.
 
@@ -15,6 +16,7 @@
 
 #include "esm/controller_config.hpp"
 #include "esm/feature_frame.hpp"
+#include "esm/stale_threshold.hpp"
 
 namespace esm {
 
@@ -62,6 +64,8 @@ struct TickResult {
   ControllerState state = ControllerState::waiting;
   bool stepped = false;        // this tick stepped a new frame
   double features_age = 0.0;   // s since the latest frame arrived
+  double stale_after = 0.0;    // s, the stale threshold this tick used (stale_threshold.hpp)
+  double frame_interval = 0.0; // s, the typical interval between stepped frames; 0 until measured
   const StepResult* step = nullptr;
 };
 
@@ -78,6 +82,7 @@ class ControllerCore {
 
   const ControllerConfig& config() const { return config_; }
   const StepResult& last_step() const { return last_; }
+  const StaleThreshold& stale_threshold() const { return stale_; }
 
  private:
   struct Workspace {
@@ -91,6 +96,7 @@ class ControllerCore {
   std::vector<int> match_;              // per desired point: index in the frame, or -1
   const Workspace* last_workspace_ = nullptr;
   bool stepped_any_ = false;
+  StaleThreshold stale_;
   StepResult last_;
   TickResult tick_;
 };
