@@ -1,7 +1,7 @@
 # libFuzzer targets, one per input surface (built with clang and -DESM_FUZZ=ON by `tools/esm fuzz`):
 # each LCM type as its subscriber handles it, the log reader, and every file the processes read.
 set(ESM_FUZZ_TARGETS
-  fuzz_features fuzz_twist fuzz_camera_pose fuzz_image fuzz_controller_config fuzz_controller_status
+  fuzz_features fuzz_twist fuzz_camera_pose fuzz_image fuzz_controller_config fuzz_controller_status fuzz_vision_status
   fuzz_log_reader fuzz_scene fuzz_desired_file fuzz_points_csv fuzz_config_file fuzz_driver_stream fuzz_robot_file)
 foreach(target IN LISTS ESM_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)

@@ -12,6 +12,7 @@
 #include "esm/camera_pose_t.hpp"
 #include "esm/controller_config_t.hpp"
 #include "esm/controller_status_t.hpp"
+#include "esm/vision_status_t.hpp"
 #include "esm/features_t.hpp"
 #include "esm/image_t.hpp"
 #include "esm/twist_t.hpp"
@@ -99,6 +100,13 @@ int main(int argc, char** argv) {
   status.law = "pmj";
   status.message = "ok";
   write(out / "fuzz_controller_status" / "ok", encoded(status));
+  esm::vision_status_t vision{};
+  vision.seq = 7;
+  vision.pose_age_us = 12;
+  vision.render_us = 1500;
+  vision.detect_us = 2000;
+  vision.frames = 8;
+  write(out / "fuzz_vision_status" / "frame", encoded(vision));
 
   const fs::path log = out / "fuzz_log_reader" / "three_events.lcmlog";
   fs::create_directories(log.parent_path());

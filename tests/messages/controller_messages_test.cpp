@@ -176,6 +176,37 @@ TEST(ControllerConfigMessage, EveryFieldOfRandomConfigurationsRoundTrips) {
   }
 }
 
+// The twist and the status say where the controller's share of the latency went, and which stale
+// threshold it applied (timing_report.py reads them from a log).
+TEST(ControllerTimingInMessages, TheTwistSaysHowLongItsFeaturesWaitedAndHowLongItsTickRan) {
+  const Scene scene = testing::two_tag_scene();
+  ControllerCore core(testing::config_for(scene));
+  twist_t msg{};
+  fill_twist_message(core.tick(nullptr, 0), 1, 0, 2'000, msg);
+  EXPECT_EQ(msg.features_age_us, -1);  // no features yet
+  EXPECT_EQ(msg.tick_us, 2);
+  constexpr std::int64_t kArrival = 5'000'000'000;
+  const FeatureFrame frame = testing::frame_seen_from(scene, testing::kStart, 0, kArrival);
+  fill_twist_message(core.tick(&frame, kArrival + 730'000), 2, 1, 41'400, msg);
+  EXPECT_EQ(msg.features_seq, 0);
+  EXPECT_EQ(msg.features_age_us, 730);
+  EXPECT_EQ(msg.tick_us, 41);
+}
+
+TEST(ControllerTimingInMessages, TheStatusCarriesTheStaleThresholdInUseAndTheFrameInterval) {
+  const Scene scene = testing::two_tag_scene();
+  ControllerCore core(testing::config_for(scene));  // ceiling 100 ms
+  const TickResult* tick = nullptr;
+  for (int k = 0; k <= StaleThreshold::kWindow; ++k) {
+    const FeatureFrame frame = testing::frame_seen_from(scene, testing::kStart, k, (k + 1) * 12'000'000LL);
+    tick = &core.tick(&frame, frame.arrival_ns);
+  }
+  controller_status_t status{};
+  fill_status_message(*tick, LoopSummary{}, LoopCounters{}, 1, status);
+  EXPECT_DOUBLE_EQ(status.frame_interval, 0.012);
+  EXPECT_DOUBLE_EQ(status.stale_after, 0.036);
+}
+
 TEST(LcmUrl, ImageReceiversGetALargeSocketBuffer) {
   EXPECT_EQ(with_receive_buffer("udpm://239.255.76.67:7667?ttl=0", 4194304),
             "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");

@@ -1,7 +1,8 @@
-// esm-monitor: watches a run live (CAMERA_POSE, CONTROLLER_STATUS) and prints its summary: converged
-// or not, time to converge, final pixel error, the largest motion along the desired optical axis
-// (|tz|, the paper's retreat/advance), and the camera's path length. With --until-converged it exits
-// as soon as the controller reports convergence, so a launcher can stop the run then.
+// esm-monitor: watches a run live (CAMERA_POSE, CONTROLLER_STATUS, VISION_STATUS) and prints its
+// summary: converged or not, time to converge, final pixel error, the largest motion along the desired
+// optical axis (|tz|, the paper's retreat/advance), the camera's path length, and vision's frame rate
+// and what it dropped. With --until-converged it exits as soon as the controller reports convergence,
+// so a launcher can stop the run then.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include "esm/controller_messages.hpp"
 #include "esm/receiver.hpp"
 #include "esm/se3.hpp"
+#include "esm/vision_status_message.hpp"
 #include "esm/stop_signal.hpp"
 
 namespace esm {
@@ -35,6 +37,7 @@ struct MonitorConfig {
   std::string summary;  // file to write the summary to, as well as stdout
   std::int64_t controller_id = 0;  // the controller followed; 0: the first one heard
   std::string pose_channel{channel::kCameraPose}, status_channel{channel::kControllerStatus};
+  std::string vision_status_channel{channel::kVisionStatus};
 };
 
 class Observer {
@@ -71,6 +74,16 @@ class Observer {
     last_status_ = m;
   }
 
+  // The first camera heard is followed; a status that cannot be true is counted, not used.
+  void on_vision_status(const vision_status_t& m) {
+    if (!vision_status_problem(m).empty()) {
+      ++vision_refused_;
+      return;
+    }
+    if (!first_vision_) first_vision_ = m;
+    if (m.camera_id == first_vision_->camera_id) last_vision_ = m;
+  }
+
   bool converged() const { return converged_at_.has_value(); }
 
   std::string summary() const {
@@ -99,6 +112,17 @@ class Observer {
       const camera_pose_t& p = *last_pose_;
       s << "final_position_m: " << p.position[0] << " " << p.position[1] << " " << p.position[2] << "\n";
     }
+    if (last_vision_) {
+      const vision_status_t& v = *last_vision_;
+      // Vision's utimes are compared only with its own earlier ones.
+      const double span_s = static_cast<double>(v.utime - first_vision_->utime) * 1e-6;
+      s << "vision_frames: " << v.frames << "\n";
+      if (span_s > 0.0) s << "vision_fps: " << static_cast<double>(v.frames - first_vision_->frames) / span_s << "\n";
+      s << "vision_frames_without_features: " << v.frames_without_features << "\n"
+        << "vision_periods_missed: " << v.periods_missed << "\n"
+        << "vision_inputs_refused: " << v.poses_refused + v.images_refused + v.packets_refused << "\n";
+    }
+    if (vision_refused_ > 0) s << "vision_statuses_refused: " << vision_refused_ << "\n";
     return s.str();
   }
 
@@ -109,6 +133,8 @@ class Observer {
   long poses_ = 0;
   std::optional<camera_pose_t> last_pose_;
   std::optional<controller_status_t> last_status_;
+  std::optional<vision_status_t> first_vision_, last_vision_;
+  long vision_refused_ = 0;
   std::optional<std::int64_t> servoing_since_, converged_at_;
   std::int64_t controller_id_;
   std::set<std::int64_t> others_;
@@ -120,7 +146,7 @@ class Observer {
 int main(int argc, char** argv) {
   esm::MonitorConfig c;
   esm::FlagParser flags("esm-monitor",
-                        "Watches CAMERA_POSE and CONTROLLER_STATUS and prints a run's summary at the end (timeout,\n"
+                        "Watches CAMERA_POSE, CONTROLLER_STATUS and VISION_STATUS and prints a run's summary at the end (timeout,\n"
                         "SIGINT/SIGTERM, or convergence with --until-converged). Exit 0 if converged, 3 if not.");
   flags.add("lcm-url", "LCM URL (else LCM_DEFAULT_URL)", c.lcm_url);
   flags.add("desired-pose", "the goal T_world_camera, for tz", std::span<double>(c.desired_pose.data(), 6),
@@ -131,6 +157,7 @@ int main(int argc, char** argv) {
   flags.add("controller-id", "follow only this controller's status (0: the first one heard)", c.controller_id);
   flags.add("pose-channel", "", c.pose_channel);
   flags.add("status-channel", "", c.status_channel);
+  flags.add("vision-status-channel", "input channel of vision's per-frame status", c.vision_status_channel);
   if (auto code = flags.parse(argc, argv)) return *code;
   if (!(c.timeout > 0.0)) {
     std::cerr << "esm-monitor: --timeout must be positive\n";
@@ -146,6 +173,8 @@ int main(int argc, char** argv) {
                                           [&observer](const esm::camera_pose_t& m) { observer.on_pose(m); });
   esm::Receiver<esm::controller_status_t> statuses(lcm, c.status_channel, "esm-monitor",
                                                    [&observer](const esm::controller_status_t& m) { observer.on_status(m); });
+  esm::Receiver<esm::vision_status_t> vision(lcm, c.vision_status_channel, "esm-monitor",
+                                              [&observer](const esm::vision_status_t& m) { observer.on_vision_status(m); });
   esm::install_stop_handlers();
   const std::int64_t end_ns = esm::monotonic_ns() + static_cast<std::int64_t>(c.timeout * 1e9);
   while (!esm::stop_requested() && esm::monotonic_ns() < end_ns && !(c.until_converged && observer.converged())) {
