@@ -89,8 +89,9 @@ def parse_args(argv):
     p.add_argument("--publish-images", action="store_true", help="log the camera images too (about 300 KB each)")
     p.add_argument("--controller-rate", type=float, help="controller loop rate, Hz")
     p.add_argument("--camera-rate", type=float,
-                   help="vision frame rate, Hz; 0: as fast as it can (the controller then keeps its 30 Hz "
-                        "stale threshold and step)")
+                   help="vision frame rate, Hz; 0: as fast as it can. The controller's stale threshold follows "
+                        "the real frame interval either way; a rate also sets its step period and the threshold's "
+                        "ceiling (3 periods), 0 leaves them at 30 Hz")
     p.add_argument("--supersampling", type=int,
                    help="vision's render: samples per pixel along each axis (esm-vision --supersampling)")
     p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
@@ -223,7 +224,7 @@ class Run:
         controller += ["--desired-file", a.desired_file] if a.desired_file else ["--desired-pose", a.desired]
         if a.controller_rate:
             controller += ["--rate", str(a.controller_rate)]
-        if a.camera_rate:  # 0 (as fast as vision can) is no rate the controller can plan on
+        if a.camera_rate:  # 0 (as fast as vision can) is no rate to plan on: the threshold follows the frames
             controller += ["--camera-rate", str(a.camera_rate)]
         if a.realtime:
             controller.append("--realtime")

@@ -203,10 +203,11 @@ class FeatureOutput {
     times.detect_ns = pipeline.last_times().detect_ns;
     times.features_ns = pipeline.last_times().features_ns;
     const features_t msg = message_from_points(f.corners, f.utime, seq, c_.camera_id);
+    // Stamped as the features are handed to LCM: the receiver may have them before the send returns.
+    const std::int64_t handed_utime = realtime_us();
     const std::int64_t send_ns = monotonic_ns();
     lcm_.publish(c_.features_channel, &msg);
     times.send_ns = monotonic_ns() - send_ns;
-    const std::int64_t sent_utime = realtime_us();
 
     const bool empty = f.corners.empty();
     ++counters_.frames;
@@ -216,7 +217,7 @@ class FeatureOutput {
     all.frames = counters_.frames;
     all.frames_without_features = counters_.frames_without_features;
     all.frames_failed = counters_.frames_failed;
-    fill_vision_status({seq, f.utime, c_.camera_id, msg.n}, times, all, sent_utime, status_);
+    fill_vision_status({seq, f.utime, c_.camera_id, msg.n}, times, all, handed_utime, status_);
     status_out_.publish(status_);
 
     if (c_.publish_images && !frame.grey.empty()) {

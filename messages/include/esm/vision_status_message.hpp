@@ -42,7 +42,7 @@ struct VisionFrameId {
 };
 
 // Fills msg in place (it holds no strings or arrays: nothing is allocated). utime: vision's wall
-// clock once FEATURES had been sent.
+// clock as FEATURES was handed to LCM.
 void fill_vision_status(const VisionFrameId& frame, const VisionFrameTimes& times, const VisionCounters& counters,
                         std::int64_t utime, vision_status_t& msg);
 
