@@ -122,6 +122,18 @@ struct Body {
   int limiting_joint() const { return arm ? arm->last_tick().limiting_joint : -1; }
 };
 
+// The wall-clock utime of the monotonic instant at_ns. The wall clock is read between two monotonic
+// reads, again while they are far apart: a preemption between the reads would shift the stamp by its
+// length, and consecutive poses are only a millisecond apart at 1 kHz.
+std::int64_t realtime_us_at(std::int64_t at_ns) {
+  for (int attempt = 0;; ++attempt) {
+    const std::int64_t before_ns = monotonic_ns();
+    const std::int64_t utime = realtime_us();
+    const std::int64_t after_ns = monotonic_ns();
+    if (after_ns - before_ns <= 20'000 || attempt == 4) return utime - ((before_ns + after_ns) / 2 - at_ns) / 1000;
+  }
+}
+
 Body make_body(const SimConfig& c) {
   Body body;
   if (c.robot.empty() && c.robot_file.empty()) {
@@ -223,7 +235,7 @@ int run(const SimConfig& c) {
       // The instant the pose holds at is this tick's wake-up, not the publication: stamped at the
       // publication, a tick preempted after its step would squeeze two stamps closer than the
       // simulated time between them.
-      const std::int64_t utime = realtime_us() - (monotonic_ns() - now_ns) / 1000;
+      const std::int64_t utime = realtime_us_at(now_ns);
       const camera_pose_t pose =
           camera_pose_message(body.T_world_camera(), body.camera_twist(), gate.state() == GateState::watchdog, utime, pose_seq);
       pose_out.publish(pose);
