@@ -19,7 +19,8 @@ set(system_tests
   arm_limits_test 7831
   arm_command_safety_test 7832
   arm_replay_test 7833
-  arm_launch_test 7835)
+  arm_launch_test 7835
+  vision_status_test 7900)
 while(system_tests)
   list(POP_FRONT system_tests name port)
   add_test(NAME system.${name}

@@ -89,9 +89,7 @@ def report_vision(images, vision_rows, logged_at):
     s = vision_split(images, vision, logged_at)
     if not s["total"]:
         return False
-    print(f"latency image utime -> twist publish, split per image ({len(s['total'])} images with a "
-          f"VISION_STATUS; render source):")
-    print(line("image utime -> twist publish (total)", s["total"]))
+    print(f"  split per image ({len(s['total'])} images with a VISION_STATUS; render source):")
     for name, title in (("delivery", "pose delivery: sim's stamp -> vision's arrival (2 clocks)"),
                         ("pose_age_us", "pose age: arrival -> render start"),
                         ("render_us", "render"), ("detect_us", "detect"), ("features_us", "features"),
@@ -100,6 +98,7 @@ def report_vision(images, vision_rows, logged_at):
                         ("wait", "controller wait: receipt -> the tick that steps it"),
                         ("tick", "tick: wake-up -> twist stamped (matching, law)")):
         print(line(title, s[name]))
+    print(line("image utime -> twist publish: the sum of the above", s["total"]))
     to_c, rd = percentile(s["to_controller"], 50), percentile(s["render_detect"], 50)
     print(line("image utime -> features received by the controller", s["to_controller"]))
     print(line("render + detect of the same frames", s["render_detect"]))
@@ -123,16 +122,19 @@ def report_vision_counters(vision_rows, t0):
           f"{last['images_refused']} images, {last['packets_refused']} packets")
 
 
+def report_total(images):
+    latency = [(int(t["utime"]) - int(t["features_utime"])) * 1e-3 for t in images]
+    print(f"latency image utime -> twist publish: p50 {percentile(latency, 50):.2f} ms, "
+          f"p99 {percentile(latency, 99):.2f} ms, max {max(latency):.2f} ms")
+
+
 def report_logger_split(images, logged_at):
-    latency, vision, control = [], [], []
+    vision, control = [], []
     for t in images:
         key = (t["features_seq"], t["features_utime"])
-        latency.append((int(t["utime"]) - int(t["features_utime"])) * 1e-3)
         if key in logged_at:
             vision.append((logged_at[key] - int(t["features_utime"])) * 1e-3)
             control.append((int(t["utime"]) - logged_at[key]) * 1e-3)
-    print(f"latency image utime -> twist publish: p50 {percentile(latency, 50):.2f} ms, "
-          f"p99 {percentile(latency, 99):.2f} ms, max {max(latency):.2f} ms")
     if vision:
         print(f"  of which image utime -> features received by the logger (render, detect, send): "
               f"p50 {percentile(vision, 50):.2f} ms, p99 {percentile(vision, 99):.2f} ms")
@@ -157,6 +159,7 @@ def main(argv):
 
     periods = [(int(b["utime"]) - int(a_["utime"])) * 1e-6 for a_, b in zip(twists, twists[1:])]
     print(f"images: {len(images)}, ticks: {len(periods) + 1} (nominal period {nominal * 1e3:g} ms)")
+    report_total(images)
     if not (vision_rows and report_vision(images, vision_rows, logged_at)):
         report_logger_split(images, logged_at)
     if vision_rows:
