@@ -98,11 +98,14 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
 class LiveInput {
  public:
   virtual ~LiveInput() = default;
-  // Handles LCM until the next frame's input is there, or until stop() says to give up.
-  virtual void await(lcm::LCM& lcm, bool periodic, const std::function<bool()>& stop) = 0;
+  // Handles LCM until the next frame's input is there, until_ns passes (vision's monotonic clock), or
+  // stop() says to give up. periodic: a camera period has just begun.
+  virtual void await(lcm::LCM& lcm, bool periodic, std::int64_t until_ns, const std::function<bool()>& stop) = 0;
   virtual void count(VisionCounters& counters) const = 0;
   // ns from the arrival of the last input handed out to the moment it was handed out; -1 if unknown.
   virtual std::int64_t age_ns() const { return -1; }
+
+  static constexpr int kPollMs = 100;  // the longest a wait for input goes without looking at stop()
 };
 
 // The newest valid CAMERA_POSE, handed out once, and when it arrived on vision's clock. A frame is
@@ -123,14 +126,17 @@ class LatestPose : public LiveInput {
     fresh_ = RenderedSource::StampedPose{*T, m.utime};
     arrival_ns_ = monotonic_ns();
   }
-  void await(lcm::LCM& lcm, bool periodic, const std::function<bool()>& stop) override {
+  void await(lcm::LCM& lcm, bool periodic, std::int64_t until_ns, const std::function<bool()>& stop) override {
     while (lcm.handleTimeout(0) > 0) {
     }
     if (periodic && fresh_) {
       ++superseded_;
       fresh_.reset();
     }
-    while (!fresh_ && !stop()) lcm.handleTimeout(kPollMs);
+    for (std::int64_t left_ns = until_ns - monotonic_ns(); !fresh_ && left_ns > 0 && !stop();
+         left_ns = until_ns - monotonic_ns()) {
+      lcm.handleTimeout(static_cast<int>(std::clamp<std::int64_t>(left_ns / 1'000'000, 1, kPollMs)));
+    }
   }
   std::optional<RenderedSource::StampedPose> take() {
     if (fresh_) age_ns_ = monotonic_ns() - arrival_ns_;
@@ -141,8 +147,6 @@ class LatestPose : public LiveInput {
     counters.poses_superseded = superseded_;
   }
   std::int64_t age_ns() const override { return age_ns_; }
-
-  static constexpr int kPollMs = 100;  // how often a wait for a pose looks at the stop request
 
  private:
   std::optional<RenderedSource::StampedPose> fresh_;
@@ -176,7 +180,7 @@ class ImageInput : public LiveInput {
     raw.data = std::span<const std::uint8_t>(m.data.data(), m.data.size());
     source_.push(raw);
   }
-  void await(lcm::LCM& lcm, bool, const std::function<bool()>&) override { lcm.handleTimeout(100); }
+  void await(lcm::LCM& lcm, bool, std::int64_t, const std::function<bool()>&) override { lcm.handleTimeout(kPollMs); }
   void count(VisionCounters& counters) const override {
     counters.images_refused = refused_;
     counters.images_dropped = static_cast<std::int64_t>(source_.dropped());
@@ -261,7 +265,13 @@ int run_loop(const VisionConfig& c, ImageSource& source, LiveInput* input, const
   std::int64_t seq = 0, readable = 0, waits = 0;
   while (!stop()) {
     if (schedule) schedule->wait();
-    if (input) input->await(lcm, schedule.has_value(), stop);
+    // The input comes by the end of the camera period (or of a poll at --rate 0); a period in which no
+    // pose arrives has no frame.
+    if (input) {
+      const std::int64_t until_ns = schedule ? schedule->deadline_ns() + schedule->period_ns()
+                                             : monotonic_ns() + LiveInput::kPollMs * 1'000'000LL;
+      input->await(lcm, schedule.has_value(), until_ns, stop);
+    }
     const std::int64_t frame_start_ns = monotonic_ns();
     std::optional<Frame> frame = source.next();
     VisionFrameTimes times;
@@ -275,7 +285,7 @@ int run_loop(const VisionConfig& c, ImageSource& source, LiveInput* input, const
       }
       continue;
     }
-    if (input) times.pose_age_ns = c.source == "render" ? input->age_ns() : -1;
+    if (input) times.pose_age_ns = input->age_ns();
     if (frame->utime == 0) frame->utime = realtime_us();
     readable += frame->grey.empty() ? 0 : 1;
     VisionCounters inputs;
