@@ -44,9 +44,7 @@ struct SimConfig {
   bool arm = false;
   CommandGateConfig gate;
   double rate = 1000.0;          // Hz, integration
-  // Hz, CAMERA_POSE and JOINT_STATE: every tick, since vision renders each frame on a pose's arrival
-  // (a pose that waits for the camera is latency) and cannot make frames faster than poses come.
-  double publish_rate = 1000.0;
+  double publish_rate = 200.0;   // Hz, CAMERA_POSE and JOINT_STATE
   double status_rate = 10.0;     // Hz, DRIVER_STATUS
   double margin_px = 0.0;
   double duration = 0.0;
@@ -124,7 +122,7 @@ struct Body {
 
 // The wall-clock utime of the monotonic instant at_ns. The wall clock is read between two monotonic
 // reads, again while they are far apart: a preemption between the reads would shift the stamp by its
-// length, and consecutive poses are only a millisecond apart at 1 kHz.
+// length, and consecutive poses are only a millisecond apart at 1 kHz (--publish-rate 1000).
 std::int64_t realtime_us_at(std::int64_t at_ns) {
   for (int attempt = 0;; ++attempt) {
     const std::int64_t before_ns = monotonic_ns();

@@ -1,10 +1,11 @@
-"""esm-vision's VISION_STATUS and what the controller makes of the real frame rate, end to end, with
-vision as fast as it can go (--rate 0, the unsupersampled render) and a 1 kHz controller that is told
-nothing about the camera's rate (its 30 Hz default: a 100 ms ceiling):
+"""esm-vision's VISION_STATUS and what the controller makes of the real frame rate, end to end, with a
+100 Hz camera (the unsupersampled render), poses at 1 kHz, and a 1 kHz controller that is told nothing
+about the camera's rate (its 30 Hz default: a 100 ms ceiling):
 - every FEATURES frame has its VISION_STATUS, logged after it and naming it (seq, utime, points), and
   vision's frame counter counts each frame once;
-- each frame is rendered on its pose's arrival: the median pose age is well under the simulator's
-  1 ms pose period (taking whichever pose came last would average half of it);
+- each frame is rendered on its pose's arrival: the median pose age (from LCM's receipt of the pose)
+  is well under the simulator's 1 ms pose period (taking the pose held when the camera period begins
+  would average half of it);
 - the controller's stale threshold follows the frame interval: 3 typical intervals within
   [20 ms, 100 ms], below the 100 ms of a fixed 30 Hz threshold;
 - killing vision makes the controller command zero within that threshold, not 100 ms later;
@@ -26,8 +27,8 @@ FLOOR_S, CEILING_S = 0.02, 0.1
 def test(build, port):
     with System(build, port, "vision_status") as s:
         s.logger()
-        s.sim()
-        s.vision(extra=["--rate", "0", "--supersampling", "1"])
+        s.sim(extra=["--publish-rate", "1000"])
+        s.vision(extra=["--rate", "100", "--supersampling", "1"])
         time.sleep(0.3)
         s.controller(law="pmj", gain=0.5, extra=["--rate", "1000"])
         time.sleep(3.0)

@@ -33,6 +33,11 @@ from esmpy.processes import ProcessGroup  # noqa: E402
 
 # The parts of the system, each runnable on its own host (--only).
 PARTS = ("vision", "controller", "sim", "logger")
+# Vision renders each frame on a pose's arrival, so it makes no more frames than the simulator sends
+# poses (200 Hz by default), and it waits up to a pose period for each. A camera asked to run as fast
+# as it can, or above FAST_CAMERA_HZ, gets poses at the simulator's integration rate.
+FAST_CAMERA_HZ = 50
+FAST_POSE_HZ = 1000
 
 
 def read_scenario(name):
@@ -209,6 +214,8 @@ class Run:
             sim += ["--robot-file", a.robot_file]
         if a.arm_at_start:
             sim.append("--arm")
+        if a.camera_rate is not None and (a.camera_rate == 0 or a.camera_rate > FAST_CAMERA_HZ):
+            sim += ["--publish-rate", str(FAST_POSE_HZ)]
         self.start("sim", sim)
         if not a.arm_at_start:
             self.start("arming", [str(self.bin / "esm-driver-command"), "arm", "--lcm-url", url, "--sender", "launch",

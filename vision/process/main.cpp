@@ -115,7 +115,11 @@ class LiveInput {
 // The image is stamped with the pose's utime, so a pose that waits for its render is latency.
 class LatestPose : public LiveInput {
  public:
-  void on_pose(const camera_pose_t& m) {
+  // receive_utime: LCM's stamp as its receive thread took the packet in (vision's wall clock, without
+  // ESM_CLOCK_OFFSET_US). The pose's arrival is that instant on the monotonic clock, so that a pose
+  // that waited in LCM's queue counts as old. (The wall clock is read over that wait only; a step of
+  // it in between would misstate one pose's age, which nothing but VISION_STATUS uses.)
+  void on_pose(const camera_pose_t& m, std::int64_t receive_utime) {
     const std::optional<Eigen::Isometry3d> T = pose_from_message(m);
     if (!T) {
       ++refused_;
@@ -124,7 +128,8 @@ class LatestPose : public LiveInput {
     }
     if (fresh_) ++superseded_;
     fresh_ = RenderedSource::StampedPose{*T, m.utime};
-    arrival_ns_ = monotonic_ns();
+    const std::int64_t queued_us = std::max<std::int64_t>(0, realtime_us() - clock_offset_us() - receive_utime);
+    arrival_ns_ = monotonic_ns() - queued_us * 1000;
   }
   void await(lcm::LCM& lcm, bool periodic, std::int64_t until_ns, const std::function<bool()>& stop) override {
     while (lcm.handleTimeout(0) > 0) {
@@ -331,7 +336,8 @@ int run(const VisionConfig& c) {
   if (c.source == "render") {
     Renderer renderer(c.render);
     LatestPose pose;
-    Receiver<camera_pose_t> poses(lcm, c.pose_channel, "esm-vision", [&pose](const camera_pose_t& m) { pose.on_pose(m); });
+    Receiver<camera_pose_t> poses(lcm, c.pose_channel, "esm-vision",
+                                  [&pose](const camera_pose_t& m, std::int64_t receive_utime) { pose.on_pose(m, receive_utime); });
     RenderedSource source([&](const Eigen::Isometry3d& T) { return renderer.render(scene, T); },
                           [&pose] { return pose.take(); });
     const int code = run_loop(c, source, &pose, [&poses] { return poses.refused(); }, lcm, pipeline, out);

@@ -26,8 +26,13 @@ template <typename Message>
 class Receiver {
  public:
   using Callback = std::function<void(const Message&)>;
+  // With the packet's receive time: LCM's stamp (us, the receiving process's wall clock) as its
+  // receive thread took the packet in, earlier than the callback when packets wait in LCM's queue.
+  using TimedCallback = std::function<void(const Message&, std::int64_t receive_utime)>;
 
   Receiver(lcm::LCM& lcm, std::string_view channel, std::string_view process, Callback on_message)
+      : Receiver(lcm, channel, process, TimedCallback([f = std::move(on_message)](const Message& m, std::int64_t) { f(m); })) {}
+  Receiver(lcm::LCM& lcm, std::string_view channel, std::string_view process, TimedCallback on_message)
       : channel_(channel), on_message_(std::move(on_message)), log_(process) {
     subscription_ = lcm.subscribe(channel_, &Receiver::on_packet, this);
   }
@@ -51,11 +56,11 @@ class Receiver {
       return;
     }
     accepted_.fetch_add(1, std::memory_order_relaxed);
-    on_message_(message_);
+    on_message_(message_, rbuf->recv_utime);
   }
 
   std::string channel_;
-  Callback on_message_;
+  TimedCallback on_message_;
   RateLimitedLog log_;
   Message message_{};
   lcm::Subscription* subscription_ = nullptr;
