@@ -94,9 +94,9 @@ def parse_args(argv):
     p.add_argument("--publish-images", action="store_true", help="log the camera images too (about 300 KB each)")
     p.add_argument("--controller-rate", type=float, help="controller loop rate, Hz")
     p.add_argument("--camera-rate", type=float,
-                   help="vision frame rate, Hz; 0: as fast as it can. The controller's stale threshold follows "
-                        "the real frame interval either way; a rate also sets its step period and the threshold's "
-                        "ceiling (3 periods), 0 leaves them at 30 Hz")
+                   help="vision frame rate, Hz; 0: as fast as it can (0 or above 50 Hz: the simulator sends poses "
+                        "at 1 kHz). The controller's stale threshold follows the real frame interval either way; a "
+                        "rate also sets its step period and the threshold's ceiling (3 periods), 0 leaves them at 30 Hz")
     p.add_argument("--supersampling", type=int,
                    help="vision's render: samples per pixel along each axis (esm-vision --supersampling)")
     p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
