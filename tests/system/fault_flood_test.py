@@ -4,7 +4,7 @@
   the run its deadline misses stay within 5 % of its ticks and its mean period within 5 % of nominal
   (CONTROLLER_STATUS), and the run converges.
 - forged: a rogue publisher on the same URL republishes vision's latest frame at 10x vision's rate,
-  each copy a distinct frame (its own seq counter, the current utime), for 2 s. Its frames and
+  each copy a distinct frame (its own seq counter, the current utime), for 4 s. Its frames and
   vision's contradict each other (a higher seq with an earlier utime), so the controller detects two
   senders, commands zero (STATUS_TWO_SENDERS) while the forger runs, keeps its period, and resumes and
   converges once the forger is gone."""
@@ -54,7 +54,7 @@ def test_copies(build, port):
 
 
 FORGE_RATE_HZ = 300  # 10x vision's 30 Hz
-FORGE_S = 2.0
+FORGE_S = 4.0  # 400 ticks: one 100 ms stall of a loaded machine is 10 of them, within the 5 % bound
 
 
 def test_forged(build, port):

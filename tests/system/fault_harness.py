@@ -138,7 +138,7 @@ STATUS_TWO_SENDERS = 12  # twist_t
 # tick (the logger hears a frame up to 21 ms before the controller does on a loaded machine).
 DETECT_S = 0.05
 
-HISTORY, WINDOW_US = 16, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
+HISTORY, WINDOW_US = 64, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
 
 
 def evidence_of_two_senders(frames):

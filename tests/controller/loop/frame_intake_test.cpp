@@ -95,6 +95,25 @@ TEST(NewFrameFilter, ASecondSenderWhoseFramesAllLagTheFirstIsDetectedToo) {
   EXPECT_TRUE(filter.second_sender(now));
 }
 
+// A rogue publisher republishing the camera's frames at 10x its rate, each stamped on arrival with a
+// counter of its own, while the camera's frames reach the controller 75 ms after their exposure (a
+// loaded machine's render): every camera frame is older than the 22 forged frames heard since its
+// exposure, so only a history longer than those finds a forged frame stamped before it.
+TEST(NewFrameFilter, AFloodOfForgedFramesIsASecondSenderEvenWhenTheCamerasFramesAreLate) {
+  NewFrameFilter filter;
+  constexpr std::int64_t kLatencyUs = 75'000, kForgedEveryUs = 3'333;
+  std::int64_t forged_seq = std::int64_t{1} << 40, camera_seq = 0;
+  bool detected = false;
+  for (std::int64_t t_us = 1'000'000; t_us < 3'000'000; t_us += kForgedEveryUs) {
+    const std::int64_t now = kNow + t_us * 1000;
+    filter.check(0, forged_seq++, t_us, now);
+    if ((t_us / kForgedEveryUs) % 10 == 0) filter.check(0, camera_seq++, t_us - kLatencyUs, now);
+    detected = detected || filter.second_sender(now);
+  }
+  EXPECT_TRUE(detected);
+  EXPECT_GT(filter.second_sender_frames(), 0);
+}
+
 TEST(NewFrameFilter, ASenderThatRestartsIsNotASecondSender) {
   NewFrameFilter filter;
   std::int64_t now = kNow, utime = 1'000'000;

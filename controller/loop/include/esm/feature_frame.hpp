@@ -62,7 +62,10 @@ class NewFrameFilter {
  public:
   enum class Verdict : std::uint8_t { accepted, repeated, older, other_camera, second_sender };
   static constexpr std::int64_t kSecondSenderWindow = 1'000'000'000;  // ns
-  static constexpr int kSecondSenderHistory = 16;                      // frames: about 0.5 s at 30 Hz
+  // Frames: 2 s of a 30 Hz camera, 0.2 s of a sender flooding at 10x that: longer than a loaded
+  // machine's image -> features latency (75 ms measured), so a flooder stamping its frames on arrival
+  // still has frames stamped before the late camera frame's exposure in the history.
+  static constexpr int kSecondSenderHistory = 64;
 
   // camera_id: the one camera followed; frames of any other are refused.
   explicit NewFrameFilter(int camera_id = 0) : camera_id_(camera_id) {}
