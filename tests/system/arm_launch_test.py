@@ -1,6 +1,7 @@
 """tools/esm launch --robot ur5e arms the simulated arm only once valid FEATURES have been seen: the
 ARM on DRIVER_COMMAND (sender 'launch') comes after the first FEATURES with 4 points, no twist is
-applied before it, and the run then converges."""
+applied before it, and the run then converges. The ARM names the run's own controller, so a
+controller of another system on the URL would not be followed."""
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +21,9 @@ def test(build, port):
         log = s.channels()
         arms = [c for c in log["DRIVER_COMMAND"] if c["command"] == 1 and c["sender"] == "launch"]
         check(len(arms) >= 1, "launch sent ARM")
+        ids = {t["controller_id"] for t in log["TWIST"]}
+        check(len(ids) == 1 and all(c["controller_id"] in ids for c in arms),
+              f"for its own controller only (ARM controller_id {arms[0]['controller_id']:.0f}, twists from {ids})")
         seen = min(f["log_utime"] for f in log["FEATURES"] if f["n"] >= 4)
         check(arms[0]["log_utime"] >= seen, f"... {(arms[0]['log_utime'] - seen) / 1000:.1f} ms after the first "
                                             "FEATURES with 4 points")

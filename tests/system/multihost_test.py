@@ -274,10 +274,13 @@ def launch_per_host(build, port, lan):
     out = Path(build) / "tests" / "system" / "runs" / "multihost" / "launch"
     out.mkdir(parents=True, exist_ok=True)
     log = out / "run.lcmlog"
+    # Given to the robot's host and the controller's: the sim is armed for that controller alone.
+    controller_id = str(time.time_ns() // 1000)
 
     def launcher(host, parts, extra=()):
         args = [sys.executable, str(ROOT / "tools" / "launch" / "launch.py"), "--build", str(build), "--lcm-url", url,
-                "--gain", "2", "--timeout", "25", "--quiet", "--log", str(log if host == "sim" else out / f"{host}.lcmlog")]
+                "--gain", "2", "--timeout", "25", "--quiet", "--log", str(log if host == "sim" else out / f"{host}.lcmlog"),
+                "--controller-id", controller_id]
         return ["ip", "netns", "exec", lan.ns(host), *args, *extra, *[a for part in parts for a in ("--only", part)]]
 
     others = {h: subprocess.Popen(launcher(h, parts), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -4,8 +4,11 @@ for the summary. Stops them all cleanly (SIGINT, controller first so that its la
 Ctrl-C, on convergence with --until-converged, or at the timeout. Prints the summary and the log's path.
 
 The simulator starts disarmed (docs/drivers.md); launch arms it once valid FEATURES have been seen
-(esm-driver-command arm --wait-features), or at once with --arm-at-start. --robot ur5e runs the
-simulated arm instead of the free camera.
+(esm-driver-command arm --wait-features), or at once with --arm-at-start, for this run's controller
+only (--controller-id, by default one launch picks from the clock): a controller of another system on
+the same URL is never followed. A host that runs the sim without the controller (--only) arms for the
+--controller-id given, or else for the first controller heard. --robot ur5e runs the simulated arm
+instead of the free camera.
 
 --only PART (repeatable: vision, controller, sim, logger; default all) starts part of the system, for a
 cell whose camera, controller and robot are on different hosts: each host runs its own part with the
@@ -106,6 +109,9 @@ def parse_args(argv):
     p.add_argument("--arm-at-start", action="store_true",
                    help="arm the simulator at start instead of once valid FEATURES have been seen")
     p.add_argument("--arm-min-points", type=int, default=4, help="valid feature points needed before arming")
+    p.add_argument("--controller-id", type=int, default=0,
+                   help="the controller's id, which the monitor follows and the sim is armed for (default 0: launch "
+                        "picks one; with --only and no controller part, the sim follows the first controller heard)")
     p.add_argument("--build", default=os.environ.get("ESM_BUILD_DIR") or str(ROOT / "build"),
                    help="build folder holding bin/esm-* (default ESM_BUILD_DIR or build/)")
     p.add_argument("--quiet", action="store_true", help="send the processes' stderr to files beside the log")
@@ -133,6 +139,10 @@ def parse_args(argv):
     args.gain = 0.5 if args.gain is None else args.gain
     args.timeout = 60.0 if args.timeout is None else args.timeout
     args.only = [part for part in PARTS if part in (args.only or PARTS)]
+    if args.controller_id < 0:
+        sys.exit("launch: --controller-id must be positive (0: launch picks one)")
+    if args.controller_id == 0 and "controller" in args.only:
+        args.controller_id = time.time_ns() // 1000
     scene = Path(args.scene)
     args.scene = str(scene if scene.is_absolute() else ROOT / scene)
     return args
@@ -212,20 +222,20 @@ class Run:
             sim += ["--robot", a.robot]
         if a.robot_file:
             sim += ["--robot-file", a.robot_file]
-        if a.arm_at_start:
-            sim.append("--arm")
         if a.camera_rate is not None and (a.camera_rate == 0 or a.camera_rate > FAST_CAMERA_HZ):
             sim += ["--publish-rate", str(FAST_POSE_HZ)]
         self.start("sim", sim)
+        arming = [str(self.bin / "esm-driver-command"), "arm", "--lcm-url", url, "--sender", "launch",
+                  "--controller-id", str(a.controller_id), "--timeout", str(a.timeout), "--confirm-timeout", "10"]
         if not a.arm_at_start:
-            self.start("arming", [str(self.bin / "esm-driver-command"), "arm", "--lcm-url", url, "--sender", "launch",
-                                  "--wait-features", str(a.arm_min_points), "--timeout", str(a.timeout)])
+            arming += ["--wait-features", str(a.arm_min_points)]
+        self.start("arming", arming)
 
     def run_controller(self, url):
         """Starts the controller and its monitor; returns the monitor's summary and exit code once it ends."""
         a = self.args
-        # One id for the controller and the monitor, so that the monitor follows this run's controller only.
-        controller_id = str(time.time_ns() // 1000)
+        # One id for the controller, the monitor and the sim's arming: each follows this run's controller only.
+        controller_id = str(a.controller_id)
         controller = [str(self.bin / "esm-controller"), "--lcm-url", url, "--scene", a.scene, "--law", a.law,
                       "--gain", str(a.gain), "--controller-id", controller_id]
         controller += ["--desired-file", a.desired_file] if a.desired_file else ["--desired-pose", a.desired]
