@@ -6,8 +6,8 @@
 //  - area (the default): each pixel holds the share of its square that each cell of a tag covers, as
 //    a real sensor's would. The fragment shader integrates the cell bitmap over the pixel's footprint
 //    in closed form (renderer.cpp), so one sample per pixel gives the coverage that supersampling
-//    only approaches: edges within 0.003 px of the projection, for about twice the cost of one point
-//    sample per pixel, where 16 cost 13-31 times as much (docs/benchmarks.md, "Vision"). Exact while
+//    only approaches: edges within 0.003 px of the projection, for 1.2-2.9 times the cost of one
+//    point sample per pixel, where 16 cost 13-31 times (docs/benchmarks.md, "Vision"). Exact while
 //    a cell spans at least about a pixel; below that (a tag under 8 px across) a pixel averages only
 //    the cells on either side of its nearest cell edge.
 //  - point: each sample shows what its centre sees. With supersampling k, k x k samples spread evenly
