@@ -6,8 +6,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 
 add_library(esm_sim_render
   src/renderer.cpp
+  src/render_flags.cpp
   src/tag_bitmap.cpp)
 target_include_directories(esm_sim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_sim_render
-  PUBLIC esm_math esm_scene opencv_core
+  PUBLIC esm_math esm_scene esm_common opencv_core
   PRIVATE PkgConfig::OSMESA esm_scene_tag_family apriltag::apriltag apriltag::apriltag-utils opencv_imgproc opencv_calib3d esm_warnings)

@@ -18,6 +18,7 @@
 #include "esm/data_files.hpp"
 #include "esm/flag_parser.hpp"
 #include "esm/process_main.hpp"
+#include "esm/render_flags.hpp"
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
 
@@ -34,12 +35,7 @@ std::optional<int> parse(int argc, char** argv, Config& c) {
                         "Prints the scene as one JSON line, then renders one 8-bit grey image to stdout for each "
                         "pose line 'tx ty tz qw qx qy qz' (T_world_camera) read from stdin.");
   flags.add("scene", "scene file", c.scene, "FILE");
-  flags.add_custom("pixel-filter", "F",
-                   "area (each pixel the share of it each cell covers) or point (the samples' mean)",
-                   std::string(esm::describe(c.render.filter)),
-                   [&c](std::string_view v) { c.render.filter = esm::parse_pixel_filter(v); });
-  flags.add("supersampling", "samples per pixel along each axis, averaged (point and 4: the 16-sample reference)",
-            c.render.supersampling, "K");
+  esm::add_pixel_flags(flags, c.render);
   flags.add_switch("describe", "print the scene's JSON line and exit", c.describe_only);
   if (const auto exit = flags.parse(argc, argv)) return exit;
   try {

@@ -11,6 +11,7 @@
 
 #include "esm/data_files.hpp"
 #include "esm/flag_parser.hpp"
+#include "esm/render_flags.hpp"
 #include "esm/renderer.hpp"
 #include "esm/scene.hpp"
 
@@ -30,12 +31,7 @@ std::optional<int> parse(int argc, char** argv, Config& c) {
   flags.add("pose", "camera in the world, T_world_camera: translation (m), then the rotation vector (rad); the default is 1 m in front of the default tag",
             std::span<double>(c.pose.data(), 6), "TX,TY,TZ,RX,RY,RZ");
   flags.add("out", "image to write (any format OpenCV writes: .png, .pgm, ...); required", c.out, "FILE");
-  flags.add_custom("pixel-filter", "F",
-                   "area (each pixel the share of it each cell covers) or point (the samples' mean)",
-                   std::string(esm::describe(c.render.filter)),
-                   [&c](std::string_view v) { c.render.filter = esm::parse_pixel_filter(v); });
-  flags.add("supersampling", "samples per pixel along each axis, averaged (point and 4: the 16-sample reference)",
-            c.render.supersampling, "K");
+  esm::add_pixel_flags(flags, c.render);
   flags.add("noise", "additive Gaussian noise, grey levels", c.render.noise_sigma, "SIGMA");
   flags.add("blur", "Gaussian blur, pixels", c.render.blur_sigma, "SIGMA");
   flags.add_switch("distort", "apply the camera's lens distortion from the scene", c.render.distort);

@@ -32,6 +32,7 @@
 #include "esm/pushed_frame_source.hpp"
 #include "esm/rate_limited_log.hpp"
 #include "esm/receiver.hpp"
+#include "esm/render_flags.hpp"
 #include "esm/renderer.hpp"
 #include "esm/stop_signal.hpp"
 #include "esm/video_capture_source.hpp"
@@ -75,12 +76,7 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   flags.add("features-channel", "output channel", c.features_channel);
   flags.add("status-channel", "output channel of the per-frame status", c.status_channel);
   flags.add("quad-decimate", "AprilTag quad_decimate (2 is about 3x faster, less accurate)", c.quad_decimate);
-  flags.add_custom("pixel-filter", "F",
-                   "render: area (each pixel the share of it each cell covers) or point (the samples' mean)",
-                   std::string(esm::describe(c.render.filter)),
-                   [&c](std::string_view v) { c.render.filter = esm::parse_pixel_filter(v); });
-  flags.add("supersampling", "render: samples per pixel along each axis, averaged (point and 4: the 16-sample reference)",
-            c.render.supersampling);
+  esm::add_pixel_flags(flags, c.render, "render: ");
   flags.add("blur-sigma", "render: Gaussian blur, px", c.render.blur_sigma);
   flags.add("noise-sigma", "render: additive Gaussian noise, grey levels", c.render.noise_sigma);
   flags.add_switch("distort", "render: apply the scene camera's lens distortion", c.render.distort);
