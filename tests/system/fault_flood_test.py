@@ -59,11 +59,7 @@ FORGE_S = 4.0  # 400 ticks: one 100 ms stall of a loaded machine is 10 of them, 
 
 def test_forged(build, port):
     with FaultSystem(build, port, "fault_flood_forged") as s:
-        s.logger()
-        s.sim()
-        s.vision()
-        s.controller(law="pmj", gain=1.0)
-        check(s.wait_servoing(), "the system is servoing before the forger starts")
+        s.servoing(gain=1.0)
         forge_at = time.time_ns() // 1000
         forger = s.processes.start("forger", [str(s.tools.parent / "tests" / "system" / "esm-test-forge-features"),
                                               s.url, str(FORGE_RATE_HZ), str(FORGE_S)],

@@ -68,6 +68,14 @@ class FaultSystem(System):
                 return True
         return False
 
+    def servoing(self, gain):
+        """Starts the logger, sim, vision and a PMJ controller at `gain` on one URL, and waits until it servoes."""
+        self.logger()
+        self.sim()
+        self.vision()
+        self.controller(law="pmj", gain=gain)
+        check(self.wait_servoing(), "the system is servoing before the fault")
+
     def signal(self, name, sig):
         """Sends sig to a process; returns the wall-clock time in us (the logs' clock)."""
         t = time.time_ns() // 1000

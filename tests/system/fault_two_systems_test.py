@@ -29,11 +29,7 @@ def split_poses(poses, split_at):
 
 def test(build, port, case):
     with FaultSystem(build, port, "fault_two_systems") as s:
-        s.logger()
-        s.sim()
-        s.vision()
-        s.controller(law="pmj", gain=1.0)
-        check(s.wait_servoing(), "the first system is servoing")
+        s.servoing(gain=1.0)
         second_at = time.time_ns() // 1000
         s.start("sim2", ["esm-sim", "--lcm-url", s.url, "--start", SECOND_START, "--arm"])
         s.vision(name="vision2")

@@ -73,9 +73,12 @@ def test(build, port):
         # loaded machine; the twists' own stamps say by how much.
         window = [t["utime"] for t in twists if last_features <= t["utime"] <= first_zero["utime"]]
         late = max(0.0, max((b - a for a, b in zip(window, window[1:])), default=0) * 1e-6 - TICK_S)
-        check(delay <= last["stale_after"] + 2 * TICK_S + late and delay < CEILING_S,
+        # The threshold moves only when a frame is stepped, so the first status after the last frame
+        # holds the one in effect when the rule fired (the last status before the kill may be 100 ms older).
+        in_effect = next((c["stale_after"] for c in controller if c["utime"] > last_features), last["stale_after"])
+        check(delay <= in_effect + 2 * TICK_S + late and delay < CEILING_S,
               f"within its threshold: {delay * 1e3:.1f} ms after the last features (<= "
-              f"{last['stale_after'] * 1e3:.1f} ms + 2 ticks + {late * 1e3:.1f} ms late)")
+              f"{in_effect * 1e3:.1f} ms + 2 ticks + {late * 1e3:.1f} ms late)")
 
         report = subprocess.run([sys.executable, str(ROOT / "tools" / "launch" / "timing_report.py"), "--csv",
                                  str(csv_dir(s))], capture_output=True, text=True, timeout=60, check=True).stdout
