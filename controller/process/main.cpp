@@ -1,14 +1,17 @@
 // esm-controller: the visual servo. LCM runs on its own thread and hands the latest FEATURES to a
 // fixed-rate loop (absolute CLOCK_MONOTONIC deadlines) through a triple buffer; the loop publishes
 // TWIST on every tick, CONTROLLER_STATUS at 10 Hz and CONTROLLER_CONFIG once a second.
+#include <fcntl.h>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -108,7 +111,7 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("config-channel", "output channel of the configuration", c.config_channel);
   flags.add("driver-status-channel", "the robot driver's status: while it reports STOP, command zero",
             c.driver_status_channel);
-  flags.add_switch("realtime", "SCHED_FIFO for the loop and mlockall (warns when not allowed)", c.realtime);
+  flags.add_switch("realtime", "SCHED_FIFO for the loop, mlockall, and no deep CPU idle states (warns when not allowed)", c.realtime);
   flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
   if (auto code = flags.parse(argc, argv)) return code;
@@ -173,7 +176,21 @@ void go_realtime(int priority) {
     std::cerr << "esm-controller: warning: SCHED_FIFO refused (" << std::strerror(err)
               << "); the loop runs at normal priority (needs CAP_SYS_NICE or an rtprio limit)\n";
   }
-  if (locked && err == 0) std::cerr << "esm-controller: loop at SCHED_FIFO priority " << priority << ", memory locked\n";
+  // PM QoS (the kernel's Documentation/power/pm_qos_interface.rst): while this file is open with 0
+  // written to it, no CPU enters an idle state slower than 0 us to leave. Waking a CPU from its idle
+  // state made the loop's jitter p99 187-239 us on this VM (haltpoll), 38-65 us without
+  // (tools/launch/realtime_floor.py, docs/benchmarks.md). Kept open until the process exits.
+  static const int cpu_latency = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+  const std::int32_t no_idle_latency_us = 0;
+  const bool low_latency =
+      cpu_latency >= 0 && write(cpu_latency, &no_idle_latency_us, sizeof no_idle_latency_us) == sizeof no_idle_latency_us;
+  if (!low_latency) {
+    std::cerr << "esm-controller: warning: /dev/cpu_dma_latency refused (" << std::strerror(errno)
+              << "); CPUs may sleep in idle states that wake the loop late\n";
+  }
+  if (locked && err == 0 && low_latency) {
+    std::cerr << "esm-controller: loop at SCHED_FIFO priority " << priority << ", memory locked, CPU idle latency 0\n";
+  }
 }
 
 int run(const ProcessConfig& pc) {

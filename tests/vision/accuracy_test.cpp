@@ -91,10 +91,11 @@ struct Accuracy {
 };
 
 // The views rendered with these options, through the vision pipeline, against the projected truth.
-void measure(const std::vector<ViewSample>& views, const RenderOptions& options, Accuracy& out) {
+void measure(const std::vector<ViewSample>& views, const RenderOptions& options, Accuracy& out,
+             const AprilTagOptions& detector = {}) {
   Renderer renderer(options);
   for (const ViewSample& v : views) {
-    VisionPipeline pipeline(v.scene);
+    VisionPipeline pipeline(v.scene, detector);
     const ImageFeatures f = pipeline.process(make_frame(renderer.render(v.scene, v.T_world_camera), 0, "render"));
     ASSERT_EQ(f.tags.size(), 1u) << "distance " << v.distance_m << " m, tilt " << v.tilt_rad << " rad, side "
                                  << v.scene.tags[0].side << " m";
@@ -157,10 +158,48 @@ TEST(VisionAccuracy, AreaFilteredCornersAreNoWorseThanSixteenPointSamplesPerPixe
   EXPECT_LE(max_of(area.corner_error_px), 1.05 * max_of(reference.corner_error_px));
 }
 
+// esm-vision's decimation against full-resolution detection on the same views: measured median 0.058
+// against 0.060 px, max 0.199 against 0.219 px. Without refine_edges the decimated corners fail it
+// (median 0.268 px, max 1.353 px).
+TEST(VisionAccuracy, TheRealTimeDecimationKeepsTheCornersOfFullResolutionDetection) {
+  const auto views = sample_views(60, 2004);
+  AprilTagOptions real_time;
+  real_time.quad_decimate = kRealTimeQuadDecimate;
+  Accuracy decimated, full;
+  measure(views, RenderOptions{}, decimated, real_time);
+  measure(views, RenderOptions{}, full);
+  if (HasFatalFailure()) return;
+  std::printf("quad_decimate %.0f: corner error median %.3f px, max %.3f px; at 1: %.3f px, %.3f px\n",
+              kRealTimeQuadDecimate, median(decimated.corner_error_px), max_of(decimated.corner_error_px),
+              median(full.corner_error_px), max_of(full.corner_error_px));
+  EXPECT_LE(median(decimated.corner_error_px), 1.05 * median(full.corner_error_px));
+  EXPECT_LE(max_of(decimated.corner_error_px), 1.05 * max_of(full.corner_error_px));
+}
+
+// What the decimation costs (apriltag_detector.hpp): range. A tag facing the camera is found at every
+// side from 17 px (measured: from 15.5 px, and at 14 but not 15), against 8 px at full resolution.
+TEST(VisionAccuracy, TheRealTimeDecimationFindsTagsFromSeventeenPixels) {
+  Scene scene;
+  scene.tags = {Tag{"tag36h11", 0, 0.2, Eigen::Isometry3d::Identity()}};
+  Renderer renderer;
+  auto found_at_side_px = [&](float decimate, double side_px) {
+    Vector6d pose;
+    pose << 0.0, 0.0, -scene.camera.pinhole.fx * scene.tags[0].side / side_px, 0.0, 0.0, 0.0;
+    AprilTagOptions options;
+    options.quad_decimate = decimate;
+    return AprilTagDetector(options).detect(renderer.render(scene, pose_from_vector(pose))).size() == 1;
+  };
+  for (int side_px = 17; side_px <= 40; ++side_px) {
+    EXPECT_TRUE(found_at_side_px(kRealTimeQuadDecimate, side_px)) << side_px << " px";
+  }
+  for (int side_px = 8; side_px <= 40; ++side_px) EXPECT_TRUE(found_at_side_px(1.0f, side_px)) << side_px << " px";
+  EXPECT_FALSE(found_at_side_px(kRealTimeQuadDecimate, 12.0));
+}
+
 // At the teach-by-showing goal (tests/system/teach_test.py: one 0.2 m tag, 1 m away), the camera moved
 // by d along x and turned by -d rad about y keeps the tag centred: the weak direction, where the true
 // corners move by 0.017 px per mm (their 8-vector). With the area filter the detected corners follow,
-// at 0.49-0.66 of the true motion over 0.5-15 mm either way (measured), so a servo's one equilibrium
+// at 0.49-0.67 of the true motion over 0.5-15 mm either way (0.49-0.72 at esm-vision's decimation), so a servo's one equilibrium
 // is the pose it was taught (docs/vision-accuracy.md). 16 point samples per pixel give the same image
 // over all of it (printed).
 TEST(VisionAccuracy, DetectedCornersFollowTheWeakDirectionWithoutADeadZone) {
@@ -178,38 +217,44 @@ TEST(VisionAccuracy, DetectedCornersFollowTheWeakDirectionWithoutADeadZone) {
     for (int k = 0; k < 4; ++k) c.segment<2>(2 * k) = normalised_to_pixel(scene.camera.pinhole, f.features.xy.col(k));
     return c;
   };
-  AprilTagDetector detector;
-  auto detected = [&](Renderer& renderer, double d) {
-    const std::vector<TagDetection> found = detector.detect(renderer.render(scene, camera_at(d)));
-    Corners c = Corners::Constant(NAN);
-    if (found.size() == 1) {
-      for (int k = 0; k < 4; ++k) c.segment<2>(2 * k) = found[0].corners_px[k];
+  for (float decimate : {1.0f, kRealTimeQuadDecimate}) {
+    SCOPED_TRACE(decimate);
+    AprilTagOptions options;
+    options.quad_decimate = decimate;
+    AprilTagDetector detector(options);
+    auto detected = [&](Renderer& renderer, double d) {
+      const std::vector<TagDetection> found = detector.detect(renderer.render(scene, camera_at(d)));
+      Corners c = Corners::Constant(NAN);
+      if (found.size() == 1) {
+        for (int k = 0; k < 4; ++k) c.segment<2>(2 * k) = found[0].corners_px[k];
+      }
+      return c;
+    };
+    const Corners weak = (truth(0.01) - truth(-0.01)).normalized();
+    RenderOptions sixteen;
+    sixteen.filter = PixelFilter::point;
+    sixteen.supersampling = 4;
+    Renderer area, reference(sixteen);
+    const Corners area_at_goal = detected(area, 0.0), reference_at_goal = detected(reference, 0.0);
+    double lowest = INFINITY, highest = 0.0;
+    int reference_moves = 0;
+    for (double sign : {1.0, -1.0}) {
+      double previous = 0.0;
+      for (int step = 1; step <= 30; ++step) {
+        const double d = sign * 0.0005 * step;
+        const double seen = sign * weak.dot(detected(area, d) - area_at_goal);
+        const double ratio = seen / (sign * weak.dot(truth(d) - truth(0.0)));
+        EXPECT_GT(seen, previous) << "the detected corners stood still or went back at " << d * 1000 << " mm";
+        EXPECT_GT(ratio, 0.25) << d * 1000 << " mm";
+        lowest = std::min(lowest, ratio), highest = std::max(highest, ratio);
+        previous = seen;
+        if (weak.dot(detected(reference, d) - reference_at_goal) != 0.0) ++reference_moves;
+      }
     }
-    return c;
-  };
-  const Corners weak = (truth(0.01) - truth(-0.01)).normalized();
-  RenderOptions sixteen;
-  sixteen.filter = PixelFilter::point;
-  sixteen.supersampling = 4;
-  Renderer area, reference(sixteen);
-  const Corners area_at_goal = detected(area, 0.0), reference_at_goal = detected(reference, 0.0);
-  double lowest = INFINITY, highest = 0.0;
-  int reference_moves = 0;
-  for (double sign : {1.0, -1.0}) {
-    double previous = 0.0;
-    for (int step = 1; step <= 30; ++step) {
-      const double d = sign * 0.0005 * step;
-      const double seen = sign * weak.dot(detected(area, d) - area_at_goal);
-      const double ratio = seen / (sign * weak.dot(truth(d) - truth(0.0)));
-      EXPECT_GT(seen, previous) << "the detected corners stood still or went back at " << d * 1000 << " mm";
-      EXPECT_GT(ratio, 0.25) << d * 1000 << " mm";
-      lowest = std::min(lowest, ratio), highest = std::max(highest, ratio);
-      previous = seen;
-      if (weak.dot(detected(reference, d) - reference_at_goal) != 0.0) ++reference_moves;
-    }
+    std::printf("weak direction, 0.5-15 mm either way, quad_decimate %.0f: area filter sees %.2f-%.2f of the "
+                "corners' motion; 16 point samples per pixel see any at %d of 60 poses\n",
+                decimate, lowest, highest, reference_moves);
   }
-  std::printf("weak direction, 0.5-15 mm either way: area filter sees %.2f-%.2f of the corners' motion; "
-              "16 point samples per pixel see any at %d of 60 poses\n", lowest, highest, reference_moves);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ start, desired, law, gain, timeout, desired-file, ...); flags given on the comma
 import argparse
 import datetime
 import os
+import resource
 import signal
 import subprocess
 import sys
@@ -32,6 +33,18 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools" / "py"))
 from esmpy.lcm_url import default_url, with_receive_buffer  # noqa: E402
 from esmpy.processes import ProcessGroup  # noqa: E402
+
+# Below esm-controller's default 80: the loop that commands the robot comes first.
+LOGGER_PRIORITY = 50
+
+
+def realtime_logger(logger):
+    """The logger under SCHED_FIFO when this user may have it, else as it is, with a warning."""
+    if os.geteuid() == 0 or resource.getrlimit(resource.RLIMIT_RTPRIO)[0] >= LOGGER_PRIORITY:
+        return ["chrt", "--fifo", str(LOGGER_PRIORITY)] + logger
+    print(f"launch: warning: SCHED_FIFO {LOGGER_PRIORITY} not allowed (root or RLIMIT_RTPRIO); the logger runs "
+          "unprioritised and may lose messages on a busy machine", file=sys.stderr)
+    return logger
 
 
 # The parts of the system, each runnable on its own host (--only).
@@ -102,7 +115,10 @@ def parse_args(argv):
                         "rate also sets its step period and the threshold's ceiling (3 periods), 0 leaves them at 30 Hz")
     p.add_argument("--supersampling", type=int,
                    help="vision's render: samples per pixel along each axis (esm-vision --supersampling)")
-    p.add_argument("--realtime", action="store_true", help="controller loop at SCHED_FIFO with mlockall")
+    p.add_argument("--quad-decimate", type=float, help="vision's AprilTag quad_decimate (esm-vision --quad-decimate)")
+    p.add_argument("--realtime", action="store_true",
+                   help="controller loop at SCHED_FIFO with mlockall; lcm-logger at SCHED_FIFO "
+                        f"{LOGGER_PRIORITY}, below the controller, so that a busy machine does not make it lose messages")
     p.add_argument("--summary", help="also write the summary to this file")
     p.add_argument("--robot", help="simulate this arm (sim/robots/NAME.yaml, e.g. ur5e); default: the free camera")
     p.add_argument("--robot-file", help="simulate the arm of this robot file")
@@ -184,7 +200,8 @@ class Run:
                       "?ttl=1 (docs/system.md, Multi-host)", file=sys.stderr)
         try:
             if "logger" in parts:
-                self.start("logger", ["lcm-logger", "--quiet", "--force", f"--lcm-url={with_receive_buffer(url)}", str(self.log)])
+                logger = ["lcm-logger", "--quiet", "--force", f"--lcm-url={with_receive_buffer(url)}", str(self.log)]
+                self.start("logger", realtime_logger(logger) if a.realtime else logger)
             if "sim" in parts:
                 self.start_sim(url)
             if "vision" in parts:
@@ -195,6 +212,8 @@ class Run:
                     vision += ["--rate", str(a.camera_rate)]
                 if a.supersampling is not None:
                     vision += ["--supersampling", str(a.supersampling)]
+                if a.quad_decimate is not None:
+                    vision += ["--quad-decimate", str(a.quad_decimate)]
                 self.start("vision", vision)
             if "controller" in parts:
                 summary, code = self.run_controller(url)

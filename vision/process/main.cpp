@@ -16,6 +16,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "esm/apriltag_detector.hpp"
 #include "esm/data_files.hpp"
 #include "esm/camera_pose_message.hpp"
 #include "esm/channels.hpp"
@@ -52,7 +53,7 @@ struct VisionConfig {
   double duration = 0.0;
   std::string pose_channel{channel::kCameraPose}, image_channel{channel::kImage}, features_channel{channel::kFeatures};
   std::string status_channel{channel::kVisionStatus};
-  double quad_decimate = 1.0;
+  double quad_decimate = kRealTimeQuadDecimate;
   RenderOptions render;
   bool quiet = false;
 };
@@ -75,7 +76,8 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   flags.add("image-channel", "channel of the images (input for lcm, output for --publish-images)", c.image_channel);
   flags.add("features-channel", "output channel", c.features_channel);
   flags.add("status-channel", "output channel of the per-frame status", c.status_channel);
-  flags.add("quad-decimate", "AprilTag quad_decimate (2 is about 3x faster, less accurate)", c.quad_decimate);
+  flags.add("quad-decimate", "AprilTag quad_decimate: quads found at 1/D size, edges refined at full size"
+            " (1: tags from 8 px of side, not 16; 3.5x slower)", c.quad_decimate);
   esm::add_pixel_flags(flags, c.render, "render: ");
   flags.add("blur-sigma", "render: Gaussian blur, px", c.render.blur_sigma);
   flags.add("noise-sigma", "render: additive Gaussian noise, grey levels", c.render.noise_sigma);
