@@ -9,13 +9,14 @@ add_library(esm_vision
   src/image_files_source.cpp
   src/video_capture_source.cpp
   src/rendered_source.cpp
+  src/pose_intake.cpp
   src/pushed_frame_source.cpp
   src/apriltag_detector.cpp
   src/corner_features.cpp
   src/vision_pipeline.cpp)
 target_include_directories(esm_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(esm_vision
-  PUBLIC esm_math esm_scene opencv_core
-  PRIVATE esm_common esm_scene_tag_family apriltag::apriltag opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio esm_warnings)
+  PUBLIC esm_math esm_scene esm_common opencv_core
+  PRIVATE esm_scene_tag_family apriltag::apriltag opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio esm_warnings)
 add_subdirectory(calibration)
 add_subdirectory(process)

@@ -10,4 +10,4 @@ add_library(esm_controller_loop
   src/loop_statistics.cpp
   src/stale_threshold.cpp)
 target_include_directories(esm_controller_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(esm_controller_loop PUBLIC esm_controller esm_scene PRIVATE esm_common esm_warnings)
+target_link_libraries(esm_controller_loop PUBLIC esm_controller esm_scene esm_common PRIVATE esm_warnings)

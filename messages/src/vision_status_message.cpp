@@ -29,6 +29,7 @@ void fill_vision_status(const VisionFrameId& frame, const VisionFrameTimes& time
   msg.poses_refused = counters.poses_refused;
   msg.images_refused = counters.images_refused;
   msg.packets_refused = counters.packets_refused;
+  msg.poses_second_sender = counters.poses_second_sender;
 }
 
 std::string_view vision_status_problem(const vision_status_t& m) {
@@ -37,7 +38,7 @@ std::string_view vision_status_problem(const vision_status_t& m) {
   if (m.points < 0) return "negative point count";
   for (const std::int64_t n : {m.frames, m.frames_without_features, m.frames_failed, m.periods_missed,
                                m.poses_superseded, m.images_dropped, m.poses_refused, m.images_refused,
-                               m.packets_refused}) {
+                               m.packets_refused, m.poses_second_sender}) {
     if (n < 0) return "negative counter";
   }
   if (m.frames_without_features > m.frames || m.frames_failed > m.frames_without_features) {

@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   vision.render_us = 1500;
   vision.detect_us = 2000;
   vision.frames = 8;
+  vision.poses_second_sender = 3;
   write(out / "fuzz_vision_status" / "frame", encoded(vision));
 
   const fs::path log = out / "fuzz_log_reader" / "three_events.lcmlog";

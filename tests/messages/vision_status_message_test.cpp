@@ -30,6 +30,7 @@ VisionCounters distinct_counters() {
   n.poses_refused = 6;
   n.images_refused = 7;
   n.packets_refused = 8;
+  n.poses_second_sender = 10;
   return n;
 }
 
@@ -57,6 +58,7 @@ TEST(VisionStatusMessage, CarriesEveryStageTimeInMicrosecondsAndEveryCounter) {
   EXPECT_EQ(b.poses_refused, 6);
   EXPECT_EQ(b.images_refused, 7);
   EXPECT_EQ(b.packets_refused, 8);
+  EXPECT_EQ(b.poses_second_sender, 10);
   EXPECT_TRUE(vision_status_problem(b).empty()) << vision_status_problem(b);
 }
 
@@ -85,6 +87,7 @@ TEST(VisionStatusMessage, AStatusThatCannotBeTrueIsNamed) {
   EXPECT_NE(broken([](vision_status_t& m) { m.detect_us = -1; }), "");
   EXPECT_NE(broken([](vision_status_t& m) { m.points = -1; }), "");
   EXPECT_NE(broken([](vision_status_t& m) { m.packets_refused = -1; }), "");
+  EXPECT_NE(broken([](vision_status_t& m) { m.poses_second_sender = -1; }), "");
   EXPECT_NE(broken([](vision_status_t& m) { m.frames_without_features = m.frames + 1; }), "");
   EXPECT_NE(broken([](vision_status_t& m) { m.frames_failed = m.frames_without_features + 1; }), "");
 }

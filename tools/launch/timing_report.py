@@ -119,7 +119,8 @@ def report_vision_counters(vision_rows, t0):
           f"{last['frames_without_features']} without features, {last['frames_failed']} failed, "
           f"{last['periods_missed']} camera periods missed, {last['poses_superseded']} poses superseded before "
           f"their render, {last['images_dropped']} images dropped; refused: {last['poses_refused']} poses, "
-          f"{last['images_refused']} images, {last['packets_refused']} packets")
+          f"{last['images_refused']} images, {last['packets_refused']} packets, "
+          f"{last.get('poses_second_sender', 0)} poses as a second sender's")
 
 
 def report_total(images):

@@ -243,11 +243,11 @@ class Exporter {
     r << e.timestamp << m.utime << m.seq << m.frame_utime << int(m.camera_id) << int(m.points) << m.pose_age_us
       << m.render_us << m.detect_us << m.features_us << m.send_us << m.frames << m.frames_without_features
       << m.frames_failed << m.periods_missed << m.poses_superseded << m.images_dropped << m.poses_refused
-      << m.images_refused << m.packets_refused;
+      << m.images_refused << m.packets_refused << m.poses_second_sender;
     write(e.channel,
           "log_utime,utime,seq,frame_utime,camera_id,points,pose_age_us,render_us,detect_us,features_us,send_us,"
           "frames,frames_without_features,frames_failed,periods_missed,poses_superseded,images_dropped,"
-          "poses_refused,images_refused,packets_refused",
+          "poses_refused,images_refused,packets_refused,poses_second_sender",
           r);
   }
 

@@ -120,7 +120,8 @@ class Observer {
       if (span_s > 0.0) s << "vision_fps: " << static_cast<double>(v.frames - first_vision_->frames) / span_s << "\n";
       s << "vision_frames_without_features: " << v.frames_without_features << "\n"
         << "vision_periods_missed: " << v.periods_missed << "\n"
-        << "vision_inputs_refused: " << v.poses_refused + v.images_refused + v.packets_refused << "\n";
+        << "vision_inputs_refused: " << v.poses_refused + v.images_refused + v.packets_refused << "\n"
+        << "vision_poses_second_sender: " << v.poses_second_sender << "\n";
     }
     if (vision_refused_ > 0) s << "vision_statuses_refused: " << vision_refused_ << "\n";
     return s.str();

@@ -30,6 +30,7 @@
 #include "esm/process_clock.hpp"
 #include "esm/process_main.hpp"
 #include "esm/rendered_source.hpp"
+#include "esm/pose_intake.hpp"
 #include "esm/pushed_frame_source.hpp"
 #include "esm/rate_limited_log.hpp"
 #include "esm/receiver.hpp"
@@ -111,56 +112,43 @@ class LiveInput {
   static constexpr int kPollMs = 100;  // the longest a wait for input goes without looking at stop()
 };
 
-// The newest valid CAMERA_POSE, handed out once, and when it arrived on vision's clock. A frame is
-// rendered on a pose's arrival: at a fixed rate, on the first pose to arrive after the camera period
-// begins (one that came earlier is older than the next one will be, and is superseded); at --rate 0,
-// on the newest pose that came in while the last frame was processed, else on the next to arrive.
-// The image is stamped with the pose's utime, so a pose that waits for its render is latency.
+// The CAMERA_POSE messages vision renders (pose_intake.hpp has the rule), handed to it as they arrive.
 class LatestPose : public LiveInput {
  public:
   // receive_utime: LCM's stamp as its receive thread took the packet in (vision's wall clock, without
   // ESM_CLOCK_OFFSET_US). The pose's arrival is that instant on the monotonic clock, so that a pose
   // that waited in LCM's queue counts as old. (The wall clock is read over that wait only; a step of
-  // it in between would misstate one pose's age, which nothing but VISION_STATUS uses.)
+  // it in between would misstate one pose's age and when it was heard.)
   void on_pose(const camera_pose_t& m, std::int64_t receive_utime) {
-    const std::optional<Eigen::Isometry3d> T = pose_from_message(m);
-    if (!T) {
-      ++refused_;
-      log_.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", monotonic_ns());
-      return;
-    }
-    if (fresh_) ++superseded_;
-    fresh_ = RenderedSource::StampedPose{*T, m.utime};
+    const std::int64_t now_ns = monotonic_ns();
     const std::int64_t queued_us = std::max<std::int64_t>(0, realtime_us() - clock_offset_us() - receive_utime);
-    arrival_ns_ = monotonic_ns() - queued_us * 1000;
+    const PoseIntake::Verdict verdict = intake_.offer(pose_from_message(m), m.seq, m.utime, now_ns - queued_us * 1000);
+    if (verdict == PoseIntake::Verdict::invalid) {
+      invalid_log_.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", now_ns);
+    } else if (verdict == PoseIntake::Verdict::second_sender) {
+      second_sender_log_.report(describe(verdict), now_ns);
+    }
   }
   void await(lcm::LCM& lcm, bool periodic, std::int64_t until_ns, const std::function<bool()>& stop) override {
     while (lcm.handleTimeout(0) > 0) {
     }
-    if (periodic && fresh_) {
-      ++superseded_;
-      fresh_.reset();
-    }
-    for (std::int64_t left_ns = until_ns - monotonic_ns(); !fresh_ && left_ns > 0 && !stop();
+    if (periodic) intake_.period_begins();
+    for (std::int64_t left_ns = until_ns - monotonic_ns(); !intake_.waiting() && left_ns > 0 && !stop();
          left_ns = until_ns - monotonic_ns()) {
       lcm.handleTimeout(static_cast<int>(std::clamp<std::int64_t>(left_ns / 1'000'000, 1, kPollMs)));
     }
   }
-  std::optional<RenderedSource::StampedPose> take() {
-    if (fresh_) age_ns_ = monotonic_ns() - arrival_ns_;
-    return std::exchange(fresh_, std::nullopt);
-  }
+  std::optional<RenderedSource::StampedPose> take() { return intake_.take(monotonic_ns()); }
   void count(VisionCounters& counters) const override {
-    counters.poses_refused = refused_;
-    counters.poses_superseded = superseded_;
+    counters.poses_refused = intake_.refused();
+    counters.poses_superseded = intake_.superseded();
+    counters.poses_second_sender = intake_.second_sender();
   }
-  std::int64_t age_ns() const override { return age_ns_; }
+  std::int64_t age_ns() const override { return intake_.age_ns(); }
 
  private:
-  std::optional<RenderedSource::StampedPose> fresh_;
-  std::int64_t arrival_ns_ = 0, age_ns_ = -1;
-  std::int64_t refused_ = 0, superseded_ = 0;
-  RateLimitedLog log_{"esm-vision"};
+  PoseIntake intake_;
+  RateLimitedLog invalid_log_{"esm-vision"}, second_sender_log_{"esm-vision"};
 };
 
 // Each IMAGE becomes a pushed frame that keeps its seq, so that replaying a log reproduces its features.
@@ -347,7 +335,8 @@ int run(const VisionConfig& c) {
     VisionCounters n;
     pose.count(n);
     std::cerr << "esm-vision: " << n.poses_refused << " poses refused, " << poses.refused() << " undecodable, "
-              << n.poses_superseded << " superseded before their render\n";
+              << n.poses_superseded << " superseded before their render, " << n.poses_second_sender
+              << " refused as a second sender's\n";
     return code;
   }
   if (c.source == "lcm") {

@@ -1,7 +1,5 @@
 #include "esm/feature_frame.hpp"
 
-#include <algorithm>
-
 namespace esm {
 
 std::string_view describe(FrameProblem problem) {
@@ -19,21 +17,6 @@ std::string_view describe(FrameProblem problem) {
   return "unknown problem";
 }
 
-bool NewFrameFilter::contradicts_history(std::int64_t seq, std::int64_t utime) const {
-  for (int i = 0; i < history_size_; ++i) {
-    const Heard& h = history_[static_cast<std::size_t>(i)];
-    const bool opposite = (seq > h.seq && utime < h.utime) || (seq < h.seq && utime > h.utime);
-    if (opposite || (seq == h.seq && utime != h.utime)) return true;
-  }
-  return false;
-}
-
-void NewFrameFilter::remember(std::int64_t seq, std::int64_t utime) {
-  history_[static_cast<std::size_t>(history_next_)] = Heard{seq, utime};
-  history_next_ = (history_next_ + 1) % kSecondSenderHistory;
-  history_size_ = std::min(history_size_ + 1, kSecondSenderHistory);
-}
-
 NewFrameFilter::Verdict NewFrameFilter::check(int camera_id, std::int64_t seq, std::int64_t utime, std::int64_t now_ns) {
   if (camera_id != camera_id_) {
     ++refused_;
@@ -43,16 +26,7 @@ NewFrameFilter::Verdict NewFrameFilter::check(int camera_id, std::int64_t seq, s
     ++refused_;
     return Verdict::repeated;
   }
-  if (contradicts_history(seq, utime)) {
-    if (any_evidence_ && now_ns - evidence_ns_ < kSecondSenderWindow) {
-      conflict_until_ns_ = now_ns + kSecondSenderWindow;
-    } else {
-      history_size_ = history_next_ = 0;  // perhaps a restart: the frames before it say nothing more
-    }
-    any_evidence_ = true;
-    evidence_ns_ = now_ns;
-  }
-  remember(seq, utime);
+  const bool two_senders = evidence_.hear(seq, utime, now_ns);
   const bool newer = !any_ || (utime > utime_ && seq != seq_);
   // Followed through a conflict too, so that each sender's next frame is judged against the other's.
   if (newer) {
@@ -61,10 +35,7 @@ NewFrameFilter::Verdict NewFrameFilter::check(int camera_id, std::int64_t seq, s
     utime_ = utime;
   }
   Verdict verdict = newer ? Verdict::accepted : Verdict::older;
-  if (second_sender(now_ns)) {
-    verdict = Verdict::second_sender;
-    ++second_sender_frames_;
-  }
+  if (two_senders) verdict = Verdict::second_sender;
   if (verdict != Verdict::accepted) ++refused_;
   return verdict;
 }

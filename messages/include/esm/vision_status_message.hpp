@@ -31,6 +31,7 @@ struct VisionCounters {
   std::int64_t poses_refused = 0;
   std::int64_t images_refused = 0;
   std::int64_t packets_refused = 0;
+  std::int64_t poses_second_sender = 0;
 };
 
 // The frame a status speaks of, as its features_t names it.

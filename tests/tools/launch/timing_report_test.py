@@ -39,7 +39,7 @@ def made_up_run(folder, with_vision=True):
                        "pose_age_us": age, "render_us": render, "detect_us": detect, "features_us": feat,
                        "send_us": SEND, "frames": k + 1, "frames_without_features": 0, "frames_failed": 0,
                        "periods_missed": 0, "poses_superseded": 30 * k, "images_dropped": 0, "poses_refused": 0,
-                       "images_refused": 0, "packets_refused": 0})
+                       "images_refused": 0, "packets_refused": 0, "poses_second_sender": 0})
         for n in range(3):  # the image's first twist, then two more ticks of it
             twists.append({"log_utime": stamped + n * 1000 + 30, "utime": stamped + n * 1000, "seq": 3 * k + n,
                            "features_seq": k, "features_utime": image, "status": 0,

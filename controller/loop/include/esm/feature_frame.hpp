@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "esm/feature_point.hpp"
+#include "esm/second_sender.hpp"
 
 namespace esm {
 
@@ -47,25 +48,16 @@ struct FeatureFrame {
 // later utimes, and is accepted.
 //
 // Two senders for one camera (two systems started on one URL by mistake: two visions, both camera 0)
-// interleave two seq counters. One sender's frames are co-monotonic: a higher seq always has a later
-// utime, and one seq has one utime, however its frames are dropped, duplicated, reordered or delayed.
-// A frame that contradicts one of the last kSecondSenderHistory frames heard (the same seq with
-// another utime, or seq and utime going strictly opposite ways) is evidence of a second sender. A
-// sender that restarts from seq 0 gives one, after which the frames before it are forgotten; a second
-// evidence within kSecondSenderWindow means two senders. Then every frame of the camera is refused
-// (second_sender) until a whole window passes without evidence: the frames are a mix of two cameras'
-// views, and following either would be a guess. The controller then commands zero and says why
-// (twist_t STATUS_TWO_SENDERS). Comparing with a history, not only the newest frame, also catches a
-// second sender whose frames all lag the first's (each is older than the newest, but newer than an
-// earlier frame with a higher seq).
+// interleave two seq counters: SecondSenderEvidence (second_sender.hpp) finds them. Then every frame
+// of the camera is refused (second_sender) until a whole window passes without evidence: the frames
+// are a mix of two cameras' views, and following either would be a guess. The controller then
+// commands zero and says why (twist_t STATUS_TWO_SENDERS). A repeated frame is refused before the
+// evidence hears it: it says nothing about a second sender.
 class NewFrameFilter {
  public:
   enum class Verdict : std::uint8_t { accepted, repeated, older, other_camera, second_sender };
-  static constexpr std::int64_t kSecondSenderWindow = 1'000'000'000;  // ns
-  // Frames: 2 s of a 30 Hz camera, 0.2 s of a sender flooding at 10x that: longer than a loaded
-  // machine's image -> features latency (75 ms measured), so a flooder stamping its frames on arrival
-  // still has frames stamped before the late camera frame's exposure in the history.
-  static constexpr int kSecondSenderHistory = 64;
+  static constexpr std::int64_t kSecondSenderWindow = SecondSenderEvidence::kWindowNs;
+  static constexpr int kSecondSenderHistory = SecondSenderEvidence::kHistory;
 
   // camera_id: the one camera followed; frames of any other are refused.
   explicit NewFrameFilter(int camera_id = 0) : camera_id_(camera_id) {}
@@ -73,26 +65,17 @@ class NewFrameFilter {
   Verdict check(int camera_id, std::int64_t seq, std::int64_t utime, std::int64_t now_ns);
   std::int64_t refused() const { return refused_; }
   // Whether two senders were heard within the last window, at now_ns (the receiver's monotonic clock).
-  bool second_sender(std::int64_t now_ns) const { return now_ns < conflict_until_ns_; }
+  bool second_sender(std::int64_t now_ns) const { return evidence_.two_senders(now_ns); }
   // Until when (the receiver's monotonic clock) frames are refused as second_sender; 0 before any.
-  std::int64_t second_sender_until_ns() const { return conflict_until_ns_; }
-  std::int64_t second_sender_frames() const { return second_sender_frames_; }
+  std::int64_t second_sender_until_ns() const { return evidence_.until_ns(); }
+  std::int64_t second_sender_frames() const { return evidence_.refused(); }
 
  private:
   int camera_id_;
   bool any_ = false;
   std::int64_t seq_ = 0, utime_ = 0;  // the newest frame heard from any sender
   std::int64_t refused_ = 0;
-  struct Heard {
-    std::int64_t seq, utime;
-  };
-  bool contradicts_history(std::int64_t seq, std::int64_t utime) const;
-  void remember(std::int64_t seq, std::int64_t utime);
-  std::array<Heard, kSecondSenderHistory> history_{};
-  int history_size_ = 0, history_next_ = 0;
-  bool any_evidence_ = false;
-  std::int64_t evidence_ns_ = 0, conflict_until_ns_ = 0;
-  std::int64_t second_sender_frames_ = 0;
+  SecondSenderEvidence evidence_;
 };
 std::string_view describe(NewFrameFilter::Verdict verdict);
 
