@@ -33,7 +33,7 @@ while(system_tests)
     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endwhile()
 
-# Fault injection (docs/reliability.md): each case on its own ports in 7870-7899; a case with vision
+# Fault injection (docs/reliability.md): each case on its own ports in 7870-7899 and 7930-7939; a case with vision
 # behind esm-fault-proxy uses two (vision's URL on the port given, the rest on the next).
 set(fault_tests
   fault_proxy_test drop 7870
@@ -48,7 +48,8 @@ set(fault_tests
   fault_process_test stop_sim 7883
   fault_flood_test flood 7884
   fault_flood_test forged 7888
-  fault_two_systems_test two_systems 7886)
+  fault_two_systems_test two_systems 7886
+  fault_two_sims_test two_sims 7930)
 while(fault_tests)
   list(POP_FRONT fault_tests name case port)
   add_test(NAME system.${name}.${case}

@@ -146,11 +146,12 @@ STATUS_TWO_SENDERS = 12  # twist_t
 # tick (the logger hears a frame up to 21 ms before the controller does on a loaded machine).
 DETECT_S = 0.05
 
-HISTORY, WINDOW_US = 64, 1_000_000  # NewFrameFilter's kSecondSenderHistory and kSecondSenderWindow
+HISTORY, WINDOW_US = 64, 1_000_000  # SecondSenderEvidence's kHistory and kWindowNs (common/second_sender.hpp)
 
 
 def evidence_of_two_senders(frames):
-    """The arrival times of the frames NewFrameFilter counts as evidence of a second sender, by its rule:
+    """The arrival times of the frames (or poses) NewFrameFilter (or esm-vision's PoseIntake) counts as
+    evidence of a second sender, by SecondSenderEvidence's rule:
     a frame that contradicts one of the last HISTORY frames heard (the same seq with another utime, or
     seq and utime strictly opposite ways); a first evidence, not within WINDOW_US of another, forgets
     the history (perhaps a restart)."""
@@ -166,6 +167,18 @@ def evidence_of_two_senders(frames):
         if newest is None or (utime > newest[1] and seq != newest[0]):
             newest = (seq, utime)
     return found
+
+
+def split_poses(poses, split_at):
+    """CAMERA_POSE of two sims in one log, told apart by their own seq counters (the first sim's is far ahead)."""
+    first = [p for p in poses if p["log_utime"] < split_at]
+    second = []
+    for p in poses[len(first):]:
+        if first and 0 < p["seq"] - first[-1]["seq"] <= 50:
+            first.append(p)
+        elif not second or 0 < p["seq"] - second[-1]["seq"] <= 50:
+            second.append(p)
+    return first, second
 
 
 def first_zero_twist(twists, fault_at, until, status=STATUS_STALE):

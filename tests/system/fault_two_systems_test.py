@@ -7,24 +7,12 @@ whose twists they refuse. Once the second system is stopped, the first recovers 
 import time
 
 from fault_harness import (DETECT_S, STATUS_TWO_SENDERS, FaultSystem, evidence_of_two_senders, main_with_case,
-                           moving_pose, path, safe_stop, stderr_of)
+                           moving_pose, path, safe_stop, split_poses, stderr_of)
 from system_harness import check
 
 STATE_FAULT = 4          # controller_status_t
 SECOND_START = "-0.1,0.05,-1.2,0,0,-1.0"
 OVERLAP_S = 2.5          # how long both systems run (the second needs about 0.8 s to publish its first frame)
-
-
-def split_poses(poses, split_at):
-    """CAMERA_POSE of two sims in one log, told apart by their own seq counters (the first sim's is far ahead)."""
-    first = [p for p in poses if p["log_utime"] < split_at]
-    second = []
-    for p in poses[len(first):]:
-        if first and 0 < p["seq"] - first[-1]["seq"] <= 50:
-            first.append(p)
-        elif not second or 0 < p["seq"] - second[-1]["seq"] <= 50:
-            second.append(p)
-    return first, second
 
 
 def test(build, port, case):
