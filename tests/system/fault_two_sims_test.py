@@ -20,6 +20,9 @@ STALE_S = 0.1       # esm-controller's default --stale-after: zero once no new f
 # on a loaded machine (vision_status_test: up to about 30 ms). 0-35 ms measured (3 runs): 3x.
 LAST_FEATURES_S = 0.1
 WINDOW_S = 1.0      # SecondSenderEvidence::kWindowNs
+# The second sim starts at rest and follows the controller's twists until they are zero: at most what
+# the first camera needs to stop (safe_stop's budget: about 0.65 s from 0.08 m/s, 0.6 rad/s).
+SECOND_REST_S = 0.8
 
 
 def test(build, port, case):
@@ -71,13 +74,14 @@ def test(build, port, case):
         # controller heard"): it comes to rest with the first and stays there.
         overlap = [p for p in second_poses if p["utime"] < gone_at]
         after = [p for p in overlap if p["log_utime"] >= decided_at]
+        last_moving = max((i for i, p in enumerate(after) if moving_pose(p)), default=-1)
+        check(last_moving + 1 < len(after), "the second camera comes to rest while both sims run")
+        rest_s = (after[last_moving + 1]["utime"] - decided_at) / 1e6
+        check(rest_s < SECOND_REST_S, f"... {rest_s * 1000:.0f} ms after the evidence (< {SECOND_REST_S * 1000:.0f} ms) "
+                                      f"and stays there for {(gone_at - after[last_moving + 1]['utime']) / 1e6:.2f} s")
         moved, turned = path(after)
-        rest = next((p for p in after if not moving_pose(p)), None)
-        check(rest is not None and all(not moving_pose(p) for p in after if p["utime"] >= rest["utime"]),
-              f"the second camera comes to rest and stays there (it moved {moved * 1000:.1f} mm, "
-              f"{turned * 1000:.1f} mrad after the evidence)")
         print(f"FIGURE two_sims second camera moved {moved * 1000:.1f} mm {turned * 1000:.1f} mrad after the evidence, "
-              f"{path(overlap)[0] * 1000:.1f} mm in all")
+              f"{path(overlap)[0] * 1000:.1f} mm in all, at rest {rest_s * 1000:.0f} ms after the evidence")
 
         # VISION_STATUS: nothing was refused before; the first status after the pause counts the refused poses.
         before = [v for v in log["VISION_STATUS"] if v["utime"] < seen_at]
