@@ -58,6 +58,13 @@ while(fault_tests)
     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endwhile()
 
+# launch --realtime: the controller's and the logger's scheduling, and the CPU idle latency request
+# (needs root; skipped otherwise).
+add_test(NAME system.realtime_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/realtime_test.py --build ${CMAKE_BINARY_DIR} --port 7808)
+set_tests_properties(system.realtime_test PROPERTIES LABELS system TIMEOUT 90 PROCESSORS 2
+  SKIP_RETURN_CODE 77 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+
 # Across hosts: four network namespaces on a virtual LAN (needs root and iproute2; skipped otherwise).
 # Fifteen runs of the system one after the other: about a minute and a half.
 add_test(NAME system.multihost_test
