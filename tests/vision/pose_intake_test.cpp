@@ -45,6 +45,18 @@ TEST(PoseIntake, AnInvalidPoseIsRefusedAndCountedAndTheWaitingOneKept) {
   EXPECT_TRUE(intake.waiting());
 }
 
+TEST(PoseIntake, APoseNoNewerThanOneAlreadyTakenInIsNotRendered) {
+  PoseIntake intake;
+  intake.offer(at(0.1), 7, 1'005'000, kNow);
+  ASSERT_TRUE(intake.take(kNow + kPeriod));
+  EXPECT_EQ(intake.offer(at(0.1), 7, 1'005'000, kNow + kPeriod), PoseIntake::Verdict::older) << "a copy";
+  EXPECT_EQ(intake.offer(at(0.2), 6, 1'000'000, kNow + kPeriod), PoseIntake::Verdict::older) << "reordered";
+  EXPECT_FALSE(intake.waiting());
+  EXPECT_EQ(intake.superseded(), 2);
+  EXPECT_EQ(intake.offer(at(0.3), 8, 1'010'000, kNow + 2 * kPeriod), PoseIntake::Verdict::accepted);
+  EXPECT_EQ(intake.second_sender(), 0) << "one contradiction is no second sender";
+}
+
 TEST(PoseIntake, ASimulatorThatRestartsIsFollowed) {
   PoseIntake intake;
   std::int64_t now = kNow, utime = 1'000'000;

@@ -117,8 +117,8 @@ def report_vision_counters(vision_rows, t0):
     fps = (int(last["frames"]) - int(first["frames"])) / span_s if span_s > 0 else float("nan")
     print(f"vision: {fps:.1f} frames/s over {span_s:.1f} s (its own clock); in all {last['frames']} frames, "
           f"{last['frames_without_features']} without features, {last['frames_failed']} failed, "
-          f"{last['periods_missed']} camera periods missed, {last['poses_superseded']} poses superseded before "
-          f"their render, {last['images_dropped']} images dropped; refused: {last['poses_refused']} poses, "
+          f"{last['periods_missed']} camera periods missed, {last['poses_superseded']} poses superseded by a "
+          f"newer one, {last['images_dropped']} images dropped; refused: {last['poses_refused']} poses, "
           f"{last['images_refused']} images, {last['packets_refused']} packets, "
           f"{last.get('poses_second_sender', 0)} poses as a second sender's")
 

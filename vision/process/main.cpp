@@ -125,6 +125,8 @@ class LatestPose : public LiveInput {
     const PoseIntake::Verdict verdict = intake_.offer(pose_from_message(m), m.seq, m.utime, now_ns - queued_us * 1000);
     if (verdict == PoseIntake::Verdict::invalid) {
       invalid_log_.report("ignoring an invalid camera pose (seq " + std::to_string(m.seq) + ")", now_ns);
+    } else if (verdict == PoseIntake::Verdict::older) {
+      older_log_.report("not rendering seq " + std::to_string(m.seq) + ": " + std::string(describe(verdict)), now_ns);
     } else if (verdict == PoseIntake::Verdict::second_sender) {
       second_sender_log_.report(describe(verdict), now_ns);
     }
@@ -148,7 +150,7 @@ class LatestPose : public LiveInput {
 
  private:
   PoseIntake intake_;
-  RateLimitedLog invalid_log_{"esm-vision"}, second_sender_log_{"esm-vision"};
+  RateLimitedLog invalid_log_{"esm-vision"}, older_log_{"esm-vision"}, second_sender_log_{"esm-vision"};
 };
 
 // Each IMAGE becomes a pushed frame that keeps its seq, so that replaying a log reproduces its features.
@@ -335,7 +337,7 @@ int run(const VisionConfig& c) {
     VisionCounters n;
     pose.count(n);
     std::cerr << "esm-vision: " << n.poses_refused << " poses refused, " << poses.refused() << " undecodable, "
-              << n.poses_superseded << " superseded before their render, " << n.poses_second_sender
+              << n.poses_superseded << " superseded by a newer pose, " << n.poses_second_sender
               << " refused as a second sender's\n";
     return code;
   }

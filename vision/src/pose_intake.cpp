@@ -18,6 +18,12 @@ PoseIntake::Verdict PoseIntake::offer(const std::optional<Eigen::Isometry3d>& T_
     }
     return Verdict::second_sender;
   }
+  if (any_ && utime <= newest_utime_) {
+    ++superseded_;
+    return Verdict::older;
+  }
+  any_ = true;
+  newest_utime_ = utime;
   if (fresh_) ++superseded_;
   fresh_ = RenderedSource::StampedPose{*T_world_camera, utime};
   arrival_ns_ = arrival_ns;
@@ -39,6 +45,7 @@ std::string_view describe(PoseIntake::Verdict verdict) {
   switch (verdict) {
     case PoseIntake::Verdict::accepted: return "a pose to render";
     case PoseIntake::Verdict::invalid: return "an invalid camera pose (non-finite, not a rotation, too far)";
+    case PoseIntake::Verdict::older: return "a pose no newer than one already taken in (copied, reordered or lagging)";
     case PoseIntake::Verdict::second_sender:
       return "two senders publish CAMERA_POSE (two simulators on one LCM URL?): rendering neither";
   }

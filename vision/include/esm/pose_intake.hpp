@@ -5,6 +5,10 @@
 // while the last frame was processed. The image is stamped with the pose's utime, so a pose that
 // waits for its render is latency (age_ns).
 //
+// A pose no newer than one already taken in (a copy, a reordered one, or a second sender's whose clock
+// lags) is not rendered: its image would be stamped before one already sent, and the controller would
+// refuse it as older.
+//
 // Two senders of poses (two simulators started on one LCM URL by mistake) would make vision render
 // whichever pose came last, interleaving two cameras' views. Each valid pose's (seq, utime) goes to
 // SecondSenderEvidence (second_sender.hpp); while two senders are heard no pose is rendered, so no
@@ -23,7 +27,7 @@ namespace esm {
 
 class PoseIntake {
  public:
-  enum class Verdict : std::uint8_t { accepted, invalid, second_sender };
+  enum class Verdict : std::uint8_t { accepted, invalid, older, second_sender };
 
   // T_world_camera: the message's pose, nullopt when it holds none (pose_from_message refused it).
   // arrival_ns: when it arrived, on vision's monotonic clock.
@@ -38,7 +42,8 @@ class PoseIntake {
   std::int64_t age_ns() const { return age_ns_; }
 
   std::int64_t refused() const { return refused_; }        // invalid poses
-  std::int64_t superseded() const { return superseded_; }  // valid poses a newer one replaced unrendered
+  // Valid poses not rendered because of a newer one: replaced while waiting, or older when they came.
+  std::int64_t superseded() const { return superseded_; }
   // Valid poses refused because two senders publish them: those heard while two senders are, and
   // the one waiting for its render when they are found.
   std::int64_t second_sender() const { return second_sender_; }
@@ -46,6 +51,8 @@ class PoseIntake {
  private:
   std::optional<RenderedSource::StampedPose> fresh_;
   std::int64_t arrival_ns_ = 0, age_ns_ = -1;
+  bool any_ = false;
+  std::int64_t newest_utime_ = 0;  // of the poses taken in
   std::int64_t refused_ = 0, superseded_ = 0, second_sender_ = 0;
   SecondSenderEvidence evidence_;
 };
