@@ -111,7 +111,8 @@ std::optional<int> parse(int argc, char** argv, ProcessConfig& c) {
   flags.add("config-channel", "output channel of the configuration", c.config_channel);
   flags.add("driver-status-channel", "the robot driver's status: while it reports STOP, command zero",
             c.driver_status_channel);
-  flags.add_switch("realtime", "SCHED_FIFO for the loop, mlockall, and no deep CPU idle states (warns when not allowed)", c.realtime);
+  flags.add_switch("realtime", "SCHED_FIFO for the loop, mlockall, no deep CPU idle states (warns when not allowed)",
+                   c.realtime);
   flags.add("priority", "SCHED_FIFO priority with --realtime", c.priority);
   flags.add("duration", "seconds to run, 0 = until SIGINT/SIGTERM", c.duration);
   if (auto code = flags.parse(argc, argv)) return code;
@@ -177,13 +178,14 @@ void go_realtime(int priority) {
               << "); the loop runs at normal priority (needs CAP_SYS_NICE or an rtprio limit)\n";
   }
   // PM QoS (the kernel's Documentation/power/pm_qos_interface.rst): while this file is open with 0
-  // written to it, no CPU enters an idle state slower than 0 us to leave. Waking a CPU from its idle
-  // state made the loop's jitter p99 187-239 us on this VM (haltpoll), 38-65 us without
-  // (tools/launch/realtime_floor.py, docs/benchmarks.md). Kept open until the process exits.
+  // written to it, no CPU enters an idle state slower than 0 us to leave. Without it, waking a CPU
+  // from its idle state (haltpoll, on this VM) put the 1 kHz loop's jitter p99 at 204-248 us; with
+  // it, 24-40 us (tools/launch/realtime_floor.py, docs/benchmarks.md). Kept open until the process
+  // exits.
   static const int cpu_latency = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
   const std::int32_t no_idle_latency_us = 0;
-  const bool low_latency =
-      cpu_latency >= 0 && write(cpu_latency, &no_idle_latency_us, sizeof no_idle_latency_us) == sizeof no_idle_latency_us;
+  const bool low_latency = cpu_latency >= 0 && write(cpu_latency, &no_idle_latency_us, sizeof no_idle_latency_us) ==
+                                                   static_cast<ssize_t>(sizeof no_idle_latency_us);
   if (!low_latency) {
     std::cerr << "esm-controller: warning: /dev/cpu_dma_latency refused (" << std::strerror(errno)
               << "); CPUs may sleep in idle states that wake the loop late\n";

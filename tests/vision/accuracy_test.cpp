@@ -199,9 +199,9 @@ TEST(VisionAccuracy, TheRealTimeDecimationFindsTagsFromSeventeenPixels) {
 // At the teach-by-showing goal (tests/system/teach_test.py: one 0.2 m tag, 1 m away), the camera moved
 // by d along x and turned by -d rad about y keeps the tag centred: the weak direction, where the true
 // corners move by 0.017 px per mm (their 8-vector). With the area filter the detected corners follow,
-// at 0.49-0.67 of the true motion over 0.5-15 mm either way (0.49-0.72 at esm-vision's decimation), so a servo's one equilibrium
-// is the pose it was taught (docs/vision-accuracy.md). 16 point samples per pixel give the same image
-// over all of it (printed).
+// at 0.49-0.67 of the true motion over 0.5-15 mm either way (0.49-0.72 at esm-vision's decimation),
+// so a servo's one equilibrium is the pose it was taught (docs/vision-accuracy.md). 16 point samples
+// per pixel give the same image over all of it (printed).
 TEST(VisionAccuracy, DetectedCornersFollowTheWeakDirectionWithoutADeadZone) {
   Scene scene;
   scene.tags = {Tag{"tag36h11", 0, 0.2, Eigen::Isometry3d::Identity()}};
