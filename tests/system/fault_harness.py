@@ -169,6 +169,16 @@ def evidence_of_two_senders(frames):
     return found
 
 
+def two_pose_senders(log, since_utime):
+    """(first, deciding) log_utime of the CAMERA_POSE evidence of two senders heard after since_utime, by
+    the logger, which hears the poses as vision does. The first is the second sim's first pose (alone,
+    it could be a restart); the second decides."""
+    heard = sorted({(p["log_utime"], p["seq"], p["utime"]) for p in log["CAMERA_POSE"] if p["log_utime"] >= since_utime})
+    evidence = evidence_of_two_senders(heard)
+    check(len(evidence) >= 2, f"the log shows two senders of CAMERA_POSE ({len(evidence)} contradictions)")
+    return evidence[0], evidence[1]
+
+
 def split_poses(poses, split_at):
     """CAMERA_POSE of two sims in one log, told apart by their own seq counters (the first sim's is far ahead)."""
     first = [p for p in poses if p["log_utime"] < split_at]

@@ -8,8 +8,8 @@ both cameras come to rest. Vision says why on stderr and counts the refused pose
 window without evidence passes, vision renders the first sim's poses again, and the system converges."""
 import time
 
-from fault_harness import (FaultSystem, evidence_of_two_senders, first_zero_twist, main_with_case, moving_pose,
-                           path, safe_stop, split_poses, stderr_of)
+from fault_harness import (FaultSystem, first_zero_twist, main_with_case, moving_pose, path, safe_stop, split_poses,
+                           stderr_of, two_pose_senders)
 from system_harness import check
 
 SECOND_START = "-0.1,0.05,-1.2,0,0,-1.0"
@@ -37,11 +37,7 @@ def test(build, port, case):
         s.stop()
         log = s.channels()
 
-        # The logger hears the poses as vision does: the rule applied to its view shows when vision decided.
-        heard = sorted({(p["log_utime"], p["seq"], p["utime"]) for p in log["CAMERA_POSE"] if p["log_utime"] >= second_at})
-        evidence = evidence_of_two_senders(heard)
-        check(len(evidence) >= 2, f"the log shows two senders of CAMERA_POSE ({len(evidence)} contradictions)")
-        seen_at, decided_at = evidence[0], evidence[1]
+        seen_at, decided_at = two_pose_senders(log, second_at)
         print(f"FIGURE two_sims evidence {(decided_at - seen_at) / 1000:.1f} ms after the second sim's first pose")
 
         # FEATURES are stamped with the rendered pose's utime: none renders a pose stamped after the decision.

@@ -10,8 +10,8 @@ stderr, at most about once a second, whose twists they refuse. Once the second s
 the first recovers and converges."""
 import time
 
-from fault_harness import (FaultSystem, evidence_of_two_senders, main_with_case, moving_pose, path, safe_stop,
-                           split_poses, stderr_of)
+from fault_harness import (FaultSystem, main_with_case, moving_pose, path, safe_stop, split_poses, stderr_of,
+                           two_pose_senders)
 from system_harness import check
 
 SECOND_START = "-0.1,0.05,-1.2,0,0,-1.0"
@@ -38,13 +38,7 @@ def test(build, port, case):
         s.stop()
         log = s.channels()
 
-        # Evidence of a second sender of CAMERA_POSE (SecondSenderEvidence's rule on the logger's view): a
-        # seq that goes back while its time goes on. The first is the second sim's first pose (alone, it
-        # could be a restart); the second decides.
-        heard = sorted({(p["log_utime"], p["seq"], p["utime"]) for p in log["CAMERA_POSE"] if p["log_utime"] >= second_at})
-        evidence = evidence_of_two_senders(heard)
-        check(len(evidence) >= 2, f"the log shows two senders of CAMERA_POSE ({len(evidence)} contradictions)")
-        seen_at, decided_at = evidence[0], evidence[1]
+        seen_at, decided_at = two_pose_senders(log, second_at)
         twists = log["TWIST"]
         ids = sorted({t["controller_id"] for t in twists})
         check(len(ids) == 2, f"two controllers published ({ids})")
