@@ -85,7 +85,8 @@ def test(build, port, case):
         back = next(v for v in log["VISION_STATUS"] if v["log_utime"] >= recovered)
         refused = back["poses_second_sender"]
         # Every pose heard from the evidence until a window after the second sim stopped, bar the logger's losses.
-        expected = sum(1 for h in heard if decided_at <= h[0] < gone_at)
+        heard = [p["log_utime"] for p in log["CAMERA_POSE"] if p["log_utime"] >= second_at]
+        expected = sum(1 for t in heard if decided_at <= t < gone_at)
         check(0.9 * expected <= refused <= len(heard),
               f"VISION_STATUS counts {refused:.0f} poses refused as a second sender's "
               f"(>= 90 % of the {expected} logged while both ran, <= all {len(heard)} logged since)")
