@@ -140,6 +140,7 @@ def safe_stop(poses, fault_at, until, trigger_s, stop_began=None):
     return delay, distance, rotation
 
 
+STATUS_NO_FEATURES = 3  # twist_t
 STATUS_STALE = 4  # twist_t
 STATUS_TWO_SENDERS = 12  # twist_t
 # From the frame that is the second evidence of two senders: its delivery to the controller and a

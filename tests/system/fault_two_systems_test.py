@@ -10,14 +10,12 @@ stderr, at most about once a second, whose twists they refuse. Once the second s
 the first recovers and converges."""
 import time
 
-from fault_harness import (FaultSystem, main_with_case, moving_pose, path, safe_stop, split_poses, stderr_of,
-                           two_pose_senders)
+from fault_harness import (FaultSystem, STATUS_NO_FEATURES, STATUS_STALE, STATUS_TWO_SENDERS, main_with_case,
+                           moving_pose, path, safe_stop, split_poses, stderr_of, two_pose_senders)
 from system_harness import check
 
 SECOND_START = "-0.1,0.05,-1.2,0,0,-1.0"
 OVERLAP_S = 2.5          # how long both systems run (the second needs about 0.8 s to publish its first frame)
-# twist_t statuses that command zero because nothing trustworthy came: no features yet, stale, two senders.
-STATUS_NO_FEATURES, STATUS_STALE, STATUS_TWO_SENDERS = 3, 4, 12
 # From the pose that shows two senders to the first vision's last frame (0-35 ms measured in
 # fault_two_sims_test), then the 100 ms stale threshold and a tick: 97 ms measured; 2.5x.
 ZERO_S = 0.25

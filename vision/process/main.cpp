@@ -78,7 +78,7 @@ std::optional<int> parse(int argc, char** argv, VisionConfig& c) {
   flags.add("features-channel", "output channel", c.features_channel);
   flags.add("status-channel", "output channel of the per-frame status", c.status_channel);
   flags.add("quad-decimate", "AprilTag quad_decimate: quads found at 1/D size, edges refined at full size"
-            " (1: tags from 8 px of side, not 16; 3.5x slower)", c.quad_decimate);
+            " (1: tags from 8 px of side, not 16; about 3.4x slower)", c.quad_decimate);
   esm::add_pixel_flags(flags, c.render, "render: ");
   flags.add("blur-sigma", "render: Gaussian blur, px", c.render.blur_sigma);
   flags.add("noise-sigma", "render: additive Gaussian noise, grey levels", c.render.noise_sigma);

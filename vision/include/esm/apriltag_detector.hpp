@@ -32,7 +32,7 @@ struct AprilTagOptions {
 // The running system's quad_decimate (esm-vision's default): quads are segmented on a half-size image
 // and their edges still refined on the full one (refine_edges), so on the 60 views of
 // tests/vision/accuracy_test.cpp the corners are as accurate as at 1 (median 0.058 against 0.060 px)
-// while detection takes 0.28 of the time (esm-bench-vision, docs/benchmarks.md). The cost is range,
+// while detection takes 0.3 of the time (esm-bench-vision, docs/benchmarks.md). The cost is range,
 // halved: a tag is found from about 16 px of side, against 8 px at 1. Offline tools keep 1.
 inline constexpr float kRealTimeQuadDecimate = 2.0f;
 
